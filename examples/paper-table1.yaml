@@ -47,7 +47,7 @@ mesh_stiffness:
   model: iso6336               # iso6336 | table | potential_energy
   ramp_fraction: 0.1           # iso6336: engagement ramp, fraction of a mesh cycle
   # table_file: k.csv          # model table: columns mesh_phase, stiffness_N_per_m
-  load_dependent: false        # potential_energy, lumped: F(phase, x) over a torque grid
+  load_dependent: false        # potential_energy: F(phase, x) over a torque grid
   torque_grid_Nm: []           # N m; [] = 0.2, 0.5, 1, 2, 4 x load.torque_Nm
 
 damping:

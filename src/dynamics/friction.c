@@ -92,6 +92,7 @@ gd_status gd_friction_create(const gd_pair *pair, const gd_stiffness *stiffness,
   f->stiffness = stiffness;
   f->path = path;
   f->max_pairs = (int)ceil(path.contact_ratio);
+  f->pressure_line = path.pressure_coeff * path.line_length;
   /* Non-smooth phases: entry of a pair (0), exit of the oldest (frac ε), pitch point. */
   double bp[3] = {0.0, path.contact_ratio - floor(path.contact_ratio), path.pitch_phase};
   qsort(bp, 3, sizeof bp[0], cmp_double);
@@ -126,22 +127,20 @@ size_t gd_friction_breakpoints(const gd_friction *f, const double **phases) {
 }
 
 /* Stiffness weights of the pairs in contact at wrapped phase w (pair j entered w + j cycles
- * ago); returns their count. A model that does not know its pairs (table) shares equally. */
+ * ago, one table lookup for all of them); returns their count. A model that does not know
+ * its pairs (table) shares equally. */
 static int pair_weights(const gd_friction *f, double w, double *weight, double *total) {
   int n = 0;
+  while (n < f->max_pairs && w + (double)n < f->path.contact_ratio) {
+    ++n;
+  }
+  gd_stiffness_pairs_eval(f->stiffness, w, n, NULL, weight, NULL);
   *total = 0.0;
-  for (int j = 0; j < f->max_pairs; ++j) {
-    const double age = w + (double)j;
-    if (age >= f->path.contact_ratio) {
-      break;
+  for (int j = 0; j < n; ++j) {
+    if (weight[j] < 0.0) {
+      weight[j] = 1.0;
     }
-    double k = gd_stiffness_pair_stiffness(f->stiffness, age);
-    if (k < 0.0) {
-      k = 1.0;
-    }
-    weight[j] = k;
-    *total += k;
-    n++;
+    *total += weight[j];
   }
   return n;
 }
@@ -184,61 +183,91 @@ gd_status gd_friction_set_speed(gd_friction *f, double pinion_speed, double max_
   return GD_OK;
 }
 
+/* µ from the table at position s (m from T1) and pressure ph (Pa, <= tab_ph_max): bilinear.
+ * Inline and without libm calls (fmin/fmax are calls without -ffinite-math-only): this runs
+ * for every pair at every right-hand side. */
+static inline double table_mu(const gd_friction *f, double s, double ph) {
+  const gd_contact_path *path = &f->path;
+  double x;
+  int lo, hi;
+  if (s <= path->s_pitch) {
+    x = (s - path->s_start) * f->tab_inv_ds[0];
+    lo = 0;
+    hi = GD_FRICTION_TAB_S;
+  } else {
+    x = (double)GD_FRICTION_TAB_S + (s - path->s_pitch) * f->tab_inv_ds[1];
+    lo = GD_FRICTION_TAB_S;
+    hi = 2 * GD_FRICTION_TAB_S;
+  }
+  x = x < (double)lo ? (double)lo : (x > (double)hi ? (double)hi : x);
+  int i = (int)x;
+  if (i >= hi) {
+    i = hi - 1;
+  }
+  const double u = x - (double)i;
+  const double y = ph * f->tab_inv_dp;
+  int k = (int)y;
+  if (k >= GD_FRICTION_TAB_P) {
+    k = GD_FRICTION_TAB_P - 1;
+  }
+  const double v = y - (double)k;
+  const double *r0 = f->tab[i], *r1 = f->tab[i + 1];
+  return (1.0 - u) * ((1.0 - v) * r0[k] + v * r0[k + 1]) +
+         u * ((1.0 - v) * r1[k] + v * r1[k + 1]);
+}
+
 /* µ for a contact: bilinear in the table when it serves (same speed, pressure in range),
  * else the law itself. */
 static double friction_mu(const gd_friction *f, double pinion_speed, const gd_contact_kin *c) {
   if (f->tab_speed != pinion_speed || !(c->pressure <= f->tab_ph_max)) {
     return f->type->coefficient(&f->law, c);
   }
-  const gd_contact_path *path = &f->path;
-  double x;
-  int lo, hi;
-  if (c->position <= path->s_pitch) {
-    x = (c->position - path->s_start) * f->tab_inv_ds[0];
-    lo = 0;
-    hi = GD_FRICTION_TAB_S;
-  } else {
-    x = (double)GD_FRICTION_TAB_S + (c->position - path->s_pitch) * f->tab_inv_ds[1];
-    lo = GD_FRICTION_TAB_S;
-    hi = 2 * GD_FRICTION_TAB_S;
-  }
-  x = fmin(fmax(x, (double)lo), (double)hi);
-  int i = (int)x;
-  if (i >= hi) {
-    i = hi - 1;
-  }
-  const double u = x - (double)i;
-  const double y = c->pressure * f->tab_inv_dp;
-  int k = (int)y;
-  if (k >= GD_FRICTION_TAB_P) {
-    k = GD_FRICTION_TAB_P - 1;
-  }
-  const double v = y - (double)k;
-  return (1.0 - u) * ((1.0 - v) * f->tab[i][k] + v * f->tab[i][k + 1]) +
-         u * ((1.0 - v) * f->tab[i + 1][k] + v * f->tab[i + 1][k + 1]);
+  return table_mu(f, c->position, c->pressure);
 }
 
 /* Adds the friction of pair j (age w + j) carrying `load` N to out. */
 static inline void add_pair(const gd_friction *f, double w, int j, double pinion_speed,
                             double load, gd_friction_eval_result *out) {
-  const double s = f->path.s_start + (w + (double)j) * f->path.base_pitch;
-  gd_contact_kin c;
-  if (f->type->uses_contact) {
-    gd_contact_kinematics(&f->path, s, pinion_speed, load, &c);
+  const gd_contact_path *path = &f->path;
+  const double s = path->s_start + (w + (double)j) * path->base_pitch;
+  double mu, rho1, rho2, sliding;
+  if (f->tab_speed == pinion_speed && load > 0.0) {
+    /* the tabulated law: only the radii, the sliding velocity and Ph, computed as
+     * gd_contact_kinematics does (same roundings) */
+    rho1 = s;
+    rho2 = path->line_length - s;
+    sliding = pinion_speed * rho1 - pinion_speed * path->speed_ratio * rho2;
+    /* Ph = √(F_j E* / (π b R)) with 1/R = (ρ1 + ρ2)/(ρ1 ρ2) = |T1T2|/(ρ1 ρ2): one division */
+    const double ph = sqrt(load * f->pressure_line / (rho1 * rho2));
+    if (ph <= f->tab_ph_max) {
+      mu = table_mu(f, s, ph);
+    } else {
+      gd_contact_kin c;
+      gd_contact_kinematics(path, s, pinion_speed, load, &c);
+      mu = f->type->coefficient(&f->law, &c);
+    }
+  } else if (f->type->uses_contact) {
+    gd_contact_kin c;
+    gd_contact_kinematics(path, s, pinion_speed, load, &c);
+    rho1 = c.rho1;
+    rho2 = c.rho2;
+    sliding = c.sliding;
+    load = c.load;
+    mu = friction_mu(f, pinion_speed, &c);
   } else {
     /* only what the moments and the power need */
-    c.rho1 = s;
-    c.rho2 = f->path.line_length - s;
-    c.sliding = pinion_speed * (c.rho1 - f->path.speed_ratio * c.rho2);
+    gd_contact_kin c;
+    c.rho1 = rho1 = s;
+    c.rho2 = rho2 = path->line_length - s;
+    c.sliding = sliding = pinion_speed * (rho1 - path->speed_ratio * rho2);
     c.load = load;
+    mu = f->type->coefficient(&f->law, &c);
   }
-  const double mu = f->type->uses_contact ? friction_mu(f, pinion_speed, &c)
-                                          : f->type->coefficient(&f->law, &c);
-  const double ff = mu * c.load * sign_of(c.sliding); /* friction force on the pinion's
-                                                         flank opposes u1 − u2 */
-  out->moment1 += ff * c.rho1;
-  out->moment2 += ff * c.rho2;
-  out->power += mu * c.load * fabs(c.sliding);
+  const double ff = mu * load * sign_of(sliding); /* friction force on the pinion's flank
+                                                     opposes u1 − u2 */
+  out->moment1 += ff * rho1;
+  out->moment2 += ff * rho2;
+  out->power += mu * load * fabs(sliding);
 }
 
 void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, double mesh_force,
@@ -255,8 +284,9 @@ void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, d
   if (!(mesh_force > 0.0) || !(total > 0.0)) {
     return;
   }
+  const double per_weight = mesh_force / total;
   for (int j = 0; j < n; ++j) {
-    add_pair(f, w, j, pinion_speed, mesh_force * weight[j] / total, out);
+    add_pair(f, w, j, pinion_speed, weight[j] * per_weight, out);
   }
 }
 

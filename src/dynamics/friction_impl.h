@@ -59,6 +59,7 @@ struct gd_friction {
   const gd_stiffness *stiffness; /**< borrowed: per-pair load shares */
   gd_contact_path path;
   int max_pairs; /**< ceil(ε_α): most pairs in contact */
+  double pressure_line; /**< pressure_coeff · |T1T2|: Ph² = F_j · this / (ρ1 ρ2), Pa·m²/N */
   double breakpoints[3];
   size_t n_breakpoints;
   /* µ table at tab_speed (valid if tab_speed > 0) */

@@ -167,14 +167,7 @@ gd_status gd_model_create(const gd_pair *pair, const gd_stiffness *stiffness,
   m->params.pitch_error[1] = NULL;
   m->params.n_pitch_error[0] = 0;
   m->params.n_pitch_error[1] = 0;
-  m->load_dependent = gd_stiffness_load_dependent(stiffness);
-  if (m->load_dependent && params->contact_model == GD_CONTACT_MODEL_PER_PAIR) {
-    free(m->te);
-    free(m);
-    return gd_error_set(err, GD_EINPUT,
-                        "mesh_stiffness.load_dependent: only with contact.model lumped (the "
-                        "per-pair model uses the pair stiffnesses at load.torque_Nm)");
-  }
+  m->load_dependent = gd_stiffness_load_dependent(stiffness); /* both contact models */
   gd_status st = model_init_friction(m, &params->friction, err);
   if (st == GD_OK && params->contact_model == GD_CONTACT_MODEL_PER_PAIR) {
     m->params.pitch_error[0] = params->pitch_error[0];

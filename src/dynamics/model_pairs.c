@@ -15,11 +15,15 @@
  * Force law of each pair (x = r_b1 φ1 + r_b2 φ2 + e(t), the harmonic TE common to all):
  *   working: x_j = x + e_j,           F_j = k_j x_j + c_j x'           (mode on)
  *   back:    d_j = −(x + j_n + e_j),  F_j = −(k_j d_j − c_j x')        (mode on)
- * mode on while the pair's deflection is > 0, switched by events exactly at 0. With
- * identical error-free pairs Σ_j κ(a_j) = k(p) and all x_j = x: the working flank is the
- * lumped model (to rounding). The pairs change slots at the cycle boundaries (p and p + δ
- * integer), which are breakpoints: gd_model_begin_segment renumbers them and takes the
- * modes from the state there.
+ * mode on while the pair's deflection is > 0, switched by events exactly at 0. With the
+ * load-dependent stiffness (mesh_stiffness.load_dependent) k_j x_j and k_j d_j become the
+ * pair's own force-deflection relation P(a_j, x_j) and P(ε − b_j, d_j)
+ * (gd_stiffness_pairs_eval: piecewise linear over the torque grid; the damping stays
+ * c_j from k_j at the configured load, as in the lumped law). With identical error-free
+ * pairs Σ_j κ(a_j) = k(p) (and Σ_j P(a_j, x) = F(p, x)) and all x_j = x: the working flank
+ * is the lumped model (to rounding). The pairs change slots at the cycle boundaries (p and
+ * p + δ integer), which are breakpoints: gd_model_begin_segment renumbers them and takes
+ * the modes from the state there.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "dynamics/model_impl.h"
 
@@ -110,31 +114,53 @@ static int count_geo(const gd_pairs *pp, double u) {
   return n;
 }
 
-/* Slot stiffnesses at the (windowed) phase pk with slot bases nw, nb. */
-static void slots_eval(const gd_model *m, double pk, double nw, double nb, double *kw, double *kb) {
+/* Slot stiffnesses at the (windowed) phase pk with slot bases nw, nb; the back slots only
+ * if `back` (kb is then left alone). A pair-resolving model serves all slots of a flank
+ * with one table lookup (their ages share the fractional part). uw, ub (NULL: not needed):
+ * the slots' deflections, for the elastic forces fw, fb of a load-dependent model. */
+static void slots_eval(const gd_model *m, double pk, double nw, double nb, int back,
+                       const double *uw, const double *ub, double *kw, double *kb, double *fw,
+                       double *fb) {
   const gd_pairs *pp = m->pairs;
+  const int n = pp->n;
   const double u = pk - nw;             /* working age of slot 0 */
   const double v = pk + pp->delta - nb; /* back age of slot 0 */
-  double kmw = 0.0, kmb = 0.0;
-  int nw_geo = 0, nb_geo = 0;
-  if (!pp->pair_model) {
-    kmw = gd_stiffness_eval(m->stiffness, pk);
-    nw_geo = count_geo(pp, u);
-    /* the back pairs sit at the working ages ε − v − j: a working configuration of phase
-     * frac(ε − v) */
-    kmb = gd_stiffness_eval(m->stiffness, frac(pp->eps - v));
-    nb_geo = count_geo(pp, v);
-  }
-  for (int j = 0; j < pp->n; ++j) {
-    kw[j] = slot_k(m, u + (double)j, kmw, nw_geo);
-    const double b = v + (double)j;
-    if (!(b >= 0.0 && b < pp->eps)) {
-      kb[j] = 0.0;
-    } else if (pp->pair_model) {
-      kb[j] = gd_stiffness_pair_stiffness(m->stiffness, pp->eps - b);
-    } else {
-      kb[j] = nb_geo > 0 ? kmb / (double)nb_geo : 0.0;
+  if (pp->pair_model) {
+    gd_stiffness_pairs_eval(m->stiffness, u, n, uw, kw, fw);
+    if (back) {
+      /* back slot j sits at working age ε − v − j: ages a0 + i, i = n − 1 − j */
+      double k_rev[GD_MODEL_MAX_SLOTS], u_rev[GD_MODEL_MAX_SLOTS], f_rev[GD_MODEL_MAX_SLOTS];
+      for (int j = 0; ub != NULL && j < n; ++j) {
+        u_rev[n - 1 - j] = ub[j];
+      }
+      gd_stiffness_pairs_eval(m->stiffness, pp->eps - v - (double)(n - 1), n,
+                              ub != NULL ? u_rev : NULL, k_rev, ub != NULL ? f_rev : NULL);
+      for (int j = 0; j < n; ++j) {
+        const double b = v + (double)j;
+        const int in = b >= 0.0 && b < pp->eps;
+        kb[j] = in ? k_rev[n - 1 - j] : 0.0;
+        if (ub != NULL) {
+          fb[j] = in ? f_rev[n - 1 - j] : 0.0;
+        }
+      }
     }
+    return;
+  }
+  const double kmw = gd_stiffness_eval(m->stiffness, pk);
+  const int nw_geo = count_geo(pp, u);
+  for (int j = 0; j < n; ++j) {
+    kw[j] = slot_k(m, u + (double)j, kmw, nw_geo);
+  }
+  if (!back) {
+    return;
+  }
+  /* the back pairs sit at the working ages ε − v − j: a working configuration of phase
+   * frac(ε − v) */
+  const double kmb = gd_stiffness_eval(m->stiffness, frac(pp->eps - v));
+  const int nb_geo = count_geo(pp, v);
+  for (int j = 0; j < n; ++j) {
+    const double b = v + (double)j;
+    kb[j] = b >= 0.0 && b < pp->eps && nb_geo > 0 ? kmb / (double)nb_geo : 0.0;
   }
 }
 
@@ -142,40 +168,68 @@ static void slots_eval(const gd_model *m, double pk, double nw, double nb, doubl
 typedef struct {
   double phase, pk, te, x, xdot;
   double nw, nb;
+  double u, v; /* ages of working and back slot 0 */
   double kw[GD_MODEL_MAX_SLOTS], kb[GD_MODEL_MAX_SLOTS];
   double ew[GD_MODEL_MAX_SLOTS], eb[GD_MODEL_MAX_SLOTS];
   double kw_sum, kb_sum;
+  /* load-dependent model: elastic force of each slot at its deflection (0 if not asked) */
+  double fw_el[GD_MODEL_MAX_SLOTS], fb_el[GD_MODEL_MAX_SLOTS];
 } gd_pkin;
 
-static void pairs_kin(const gd_model *m, double t, const double *y, gd_pkin *q) {
+/* What pairs_kin evaluates: the right-hand side needs the back slots only while a back pair
+ * is loaded and the load-dependent forces only of the loaded pairs; the observers all. */
+enum { GD_PKIN_RHS = 0, GD_PKIN_ALL = 1 };
+
+static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd_pkin *q) {
   const gd_pairs *pp = m->pairs;
+  const int n = pp->n;
+  const int all = what == GD_PKIN_ALL;
+  const int back = all || pp->on_b != 0;
   gd_model_common_kin(m, t, y, &q->phase, &q->te, &q->x, &q->xdot);
   q->pk = gd_model_window_phase(m, q->phase);
   if (pp->seg) {
     q->nw = pp->nw;
     q->nb = pp->nb;
-    const double dp = q->pk - pp->pa;
-    for (int j = 0; j < pp->n; ++j) {
-      q->kw[j] = pp->kw0[j] + pp->kws[j] * dp;
-      q->kb[j] = pp->kb0[j] + pp->kbs[j] * dp;
+    for (int j = 0; j < n; ++j) {
       q->ew[j] = pp->e_w[j];
       q->eb[j] = pp->e_b[j];
-    }
-    if (!pp->linear) {
-      slots_eval(m, q->pk, q->nw, q->nb, q->kw, q->kb);
     }
   } else {
     q->nw = floor(q->pk);
     q->nb = floor(q->pk + pp->delta);
-    slots_eval(m, q->pk, q->nw, q->nb, q->kw, q->kb);
-    for (int j = 0; j < pp->n; ++j) {
+    for (int j = 0; j < n; ++j) {
       q->ew[j] = pair_error(pp, q->nw - (double)j, 0);
       q->eb[j] = pair_error(pp, q->nb - (double)j, 1);
     }
   }
+  if (pp->seg && pp->linear) {
+    const double dp = q->pk - pp->pa;
+    for (int j = 0; j < n; ++j) {
+      q->kw[j] = pp->kw0[j] + pp->kws[j] * dp;
+      q->kb[j] = pp->kb0[j] + pp->kbs[j] * dp;
+    }
+  } else {
+    const int seg_back = pp->seg ? back : 1;
+    double uw[GD_MODEL_MAX_SLOTS], ub[GD_MODEL_MAX_SLOTS];
+    const int ld = m->load_dependent;
+    for (int j = 0; j < n; ++j) {
+      q->kb[j] = 0.0;
+      q->fw_el[j] = 0.0;
+      q->fb_el[j] = 0.0;
+      if (ld) {
+        const unsigned bit = 1u << j;
+        uw[j] = all || (pp->on_w & bit) ? q->x + q->ew[j] : 0.0;
+        ub[j] = all || (pp->on_b & bit) ? -(q->x + m->backlash + q->eb[j]) : 0.0;
+      }
+    }
+    slots_eval(m, q->pk, q->nw, q->nb, seg_back, ld ? uw : NULL, ld ? ub : NULL, q->kw, q->kb,
+               q->fw_el, q->fb_el);
+  }
+  q->u = q->pk - q->nw;
+  q->v = q->pk + pp->delta - q->nb;
   q->kw_sum = 0.0;
   q->kb_sum = 0.0;
-  for (int j = 0; j < pp->n; ++j) {
+  for (int j = 0; j < n; ++j) {
     q->kw_sum += q->kw[j];
     q->kb_sum += q->kb[j];
   }
@@ -190,6 +244,16 @@ static inline double pair_c(const gd_model *m, double k, double k_sum) {
   return k_sum > 0.0 ? m->damping_const * k / k_sum : 0.0;
 }
 
+/* Elastic force of working slot j at its deflection xj > 0 and of back slot j at its
+ * deflection dj > 0 (compression of the back pair), N: k_j x_j, or the pair's own
+ * load-dependent relation (evaluated by pairs_kin). */
+static inline double work_elastic(const gd_model *m, const gd_pkin *q, int j, double xj) {
+  return m->load_dependent ? q->fw_el[j] : q->kw[j] * xj;
+}
+static inline double back_elastic(const gd_model *m, const gd_pkin *q, int j, double dj) {
+  return m->load_dependent ? q->fb_el[j] : q->kb[j] * dj;
+}
+
 /* Mesh force Σ F_j with the current modes; *f_flank: the working-flank part; load (may be
  * NULL): the working pairs' forces (0 when unloaded), for friction. */
 static double pairs_force(const gd_model *m, const gd_pkin *q, double *f_flank, double *load) {
@@ -199,14 +263,15 @@ static double pairs_force(const gd_model *m, const gd_pkin *q, double *f_flank, 
     const unsigned bit = 1u << j;
     double fj = 0.0;
     if ((pp->on_w & bit) && q->kw[j] > 0.0) {
-      fj = q->kw[j] * (q->x + q->ew[j]) + pair_c(m, q->kw[j], q->kw_sum) * q->xdot;
+      fj = work_elastic(m, q, j, q->x + q->ew[j]) + pair_c(m, q->kw[j], q->kw_sum) * q->xdot;
       fw += fj;
     }
     if (load != NULL) {
       load[j] = fj;
     }
     if ((pp->on_b & bit) && q->kb[j] > 0.0) {
-      fb += q->kb[j] * (q->x + m->backlash + q->eb[j]) + pair_c(m, q->kb[j], q->kb_sum) * q->xdot;
+      fb += -back_elastic(m, q, j, -(q->x + m->backlash + q->eb[j])) +
+            pair_c(m, q->kb[j], q->kb_sum) * q->xdot;
     }
   }
   *f_flank = fw;
@@ -216,7 +281,7 @@ static double pairs_force(const gd_model *m, const gd_pkin *q, double *f_flank, 
 static int pairs_rhs(double t, const double *y, double *dydt, void *ctx) {
   const gd_model *m = ctx;
   gd_pkin q;
-  pairs_kin(m, t, y, &q);
+  pairs_kin(m, t, y, GD_PKIN_RHS, &q);
   double f_flank = 0.0;
   double load[GD_MODEL_MAX_SLOTS];
   const double f = pairs_force(m, &q, &f_flank, m->friction != NULL ? load : NULL);
@@ -323,8 +388,8 @@ void gd_pairs_set_window(gd_model *m) {
   pp->pa = a;
   double ka_w[GD_MODEL_MAX_SLOTS], ka_b[GD_MODEL_MAX_SLOTS];
   double kb_w[GD_MODEL_MAX_SLOTS], kb_b[GD_MODEL_MAX_SLOTS];
-  slots_eval(m, a, pp->nw, pp->nb, ka_w, ka_b);
-  slots_eval(m, b, pp->nw, pp->nb, kb_w, kb_b);
+  slots_eval(m, a, pp->nw, pp->nb, 1, NULL, NULL, ka_w, ka_b, NULL, NULL);
+  slots_eval(m, b, pp->nw, pp->nb, 1, NULL, NULL, kb_w, kb_b, NULL, NULL);
   pp->act_w = 0;
   pp->act_b = 0;
   for (int j = 0; j < pp->n; ++j) {
@@ -363,7 +428,7 @@ gd_contact gd_pairs_contact(const gd_model *m) {
 
 void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs *obs) {
   gd_pkin q;
-  pairs_kin(m, t, y, &q);
+  pairs_kin(m, t, y, GD_PKIN_ALL, &q);
   double f_flank = 0.0;
   obs->time = t;
   obs->mesh_phase = q.phase;
@@ -375,6 +440,14 @@ void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->contact = summary(m->pairs, &q);
   double load[GD_MODEL_MAX_SLOTS];
   obs->force = pairs_force(m, &q, &f_flank, load);
+  if (m->load_dependent) {
+    /* the secant stiffness of every working pair at its current deflection */
+    obs->stiffness = 0.0;
+    for (int j = 0; j < m->pairs->n; ++j) {
+      const double xj = q.x + q.ew[j];
+      obs->stiffness += q.kw[j] > 0.0 && xj > 0.0 ? q.fw_el[j] / xj : q.kw[j];
+    }
+  }
   obs->friction_moment1 = 0.0;
   obs->friction_moment2 = 0.0;
   obs->friction_power = 0.0;
@@ -394,8 +467,8 @@ size_t gd_model_observe_pairs(const gd_model *m, double t, const double *y, gd_p
     return 0;
   }
   gd_pkin q;
-  pairs_kin(m, t, y, &q);
-  const double u = q.pk - q.nw, v = q.pk + pp->delta - q.nb;
+  pairs_kin(m, t, y, GD_PKIN_ALL, &q);
+  const double u = q.u, v = q.v;
   size_t k = 0;
   for (int back = 0; back < 2; ++back) {
     for (int j = 0; j < pp->n; ++j, ++k) {
@@ -414,7 +487,15 @@ size_t gd_model_observe_pairs(const gd_model *m, double t, const double *y, gd_p
       o->loaded = (int)(((back ? pp->on_b : pp->on_w) >> j) & 1u);
       o->deflection = back ? -(q.x + m->backlash + q.eb[j]) : q.x + q.ew[j];
       o->force = 0.0;
-      if (o->loaded && o->stiffness > 0.0) {
+      if (o->stiffness > 0.0 && m->load_dependent && o->deflection > 0.0) {
+        /* the secant at the pair's current deflection */
+        const double fe = back ? q.fb_el[j] : q.fw_el[j];
+        const double c = pair_c(m, o->stiffness, back ? q.kb_sum : q.kw_sum);
+        o->stiffness = fe / o->deflection;
+        if (o->loaded) {
+          o->force = back ? -(fe - c * q.xdot) : fe + c * q.xdot;
+        }
+      } else if (o->loaded && o->stiffness > 0.0) {
         const double c = pair_c(m, o->stiffness, back ? q.kb_sum : q.kw_sum);
         o->force = back ? -(o->stiffness * o->deflection - c * q.xdot)
                         : o->stiffness * o->deflection + c * q.xdot;

@@ -345,8 +345,8 @@ static gd_status check_pitch_errors(load_ctx *c) {
   return GD_OK;
 }
 
-/* Load-dependent stiffness: only the potential_energy model with the lumped contact model
- * has it; the torque grid is positive and strictly increasing. */
+/* Load-dependent stiffness: only the potential_energy model has it (with either contact
+ * model); the torque grid is positive and strictly increasing. */
 static gd_status check_load_dependent(load_ctx *c) {
   const gd_config *cfg = c->cfg;
   const int ld = key_index("mesh_stiffness.load_dependent");
@@ -365,11 +365,6 @@ static gd_status check_load_dependent(load_ctx *c) {
     return gd_loc_error(c->err, &c->origin[ld], "mesh_stiffness.load_dependent",
                         "true needs mesh_stiffness.model potential_energy, got %s",
                         cfg->stiffness_model);
-  }
-  if (cfg->model.contact_model != GD_CONTACT_MODEL_LUMPED) {
-    return gd_loc_error(c->err, &c->origin[ld], "mesh_stiffness.load_dependent",
-                        "true needs contact.model lumped (per_pair uses the pair stiffnesses "
-                        "at load.torque_Nm)");
   }
   return GD_OK;
 }

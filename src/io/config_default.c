@@ -54,7 +54,7 @@ static const char default_yaml[] =
     "  model: iso6336               # iso6336 | table | potential_energy\n"
     "  ramp_fraction: 0.1           # iso6336: engagement ramp, fraction of a mesh cycle\n"
     "  # table_file: k.csv          # model table: columns mesh_phase, stiffness_N_per_m\n"
-    "  load_dependent: false        # potential_energy, lumped: F(phase, x) over a torque grid\n"
+    "  load_dependent: false        # potential_energy: F(phase, x) over a torque grid\n"
     "  torque_grid_Nm: []           # N m; [] = 0.2, 0.5, 1, 2, 4 x load.torque_Nm\n"
     "\n"
     "damping:\n"

@@ -138,10 +138,10 @@ static const gd_config_key schema[] = {
      "otherwise; relative to the input file's folder."},
     CHOICE("mesh_stiffness.load_dependent", "false", booleans, GD_STORE_INT,
            OFF(load_dependent), 0,
-           "potential_energy model, contact.model lumped: true makes the mesh force follow "
-           "the static force-deflection relation F(phase, x) tabulated over torque_grid_Nm "
-           "(kz(t, M), Hertzian stiffening; docs/stiffness.md); false: F = k(phase) x with k "
-           "at load.torque_Nm."),
+           "potential_energy model: true makes the mesh force follow the static "
+           "force-deflection relation F(phase, x) tabulated over torque_grid_Nm (kz(t, M), "
+           "Hertzian stiffening; docs/stiffness.md), with contact.model per_pair each "
+           "pair's own relation; false: F = k(phase) x with k at load.torque_Nm."),
     {"mesh_stiffness.torque_grid_Nm", GD_KEY_REAL_LIST, "N·m", GD_ONE, "[]", N, N, 0, 0, NULL,
      GD_STORE_NONE, OFF(torque_grid), 0,
      "Pinion torques of the load-dependent tables, > 0 and increasing, e.g. [100, 250, 500, "

@@ -5,10 +5,14 @@
  * phase where the number of pairs in contact changes (p = 0: a pair enters at the pinion's
  * start of active profile; p = frac(ε_α): the oldest pair leaves at the pinion tip). The
  * secant stiffness k = F / approach (the static state is reproduced by the dynamic model's
- * F = k x; see docs/stiffness.md) is stored as a periodic piecewise-linear table, evaluated
- * by the "table" model's own code (model_table.c), so there is one interpolation routine.
- * A jump of k is represented by two table points GD_PE_JUMP_WIDTH apart; both are solver
- * breakpoints. Between them k is smooth, so the table points are not breakpoints.
+ * F = k x; see docs/stiffness.md) is interpolated between these nodes by C1 piecewise cubic
+ * Hermite segments with Bessel tangents (hermite.c: a piecewise-linear table has a kink at
+ * every node that costs the integrator rejected and shortened steps). A jump of k is
+ * represented by two table points GD_PE_JUMP_WIDTH apart joined by a straight segment; both
+ * are solver breakpoints, and the smooth runs are not joined across it. Between them k is
+ * C1, so the table points are not breakpoints. Every function of the model is stored per
+ * segment as cubic coefficients: one O(1) segment lookup (uniform buckets) serves k, the
+ * pairs and every grid torque, with no search or allocation per evaluation.
  *
  * Tip reliefs (gd_stiffness_params.mods) enter the load sharing as separations of the pairs
  * (mesh_mods.c); they are the same on every tooth, so k stays periodic. Pitch errors are
@@ -17,10 +21,17 @@
  * reproduces the loaded static state at this torque, not the load dependence of the relief.
  *
  * pair_stiffness: the secant κ_j = F_j / (approach − e_j) of each pair at the configured
- * load, tabulated over its age a = p + j at the same phases and interpolated linearly, so
- * that Σ_j κ(p + j) = k(p) for perfect gears (with tip relief Σ κ_j >= k: the pair springs
- * are compressed by less than the approach). Friction, the root-stress tracker and the
- * per-pair dynamic model share the load by these κ_j.
+ * load, tabulated over its age a = p + j at the same phases and interpolated by the same
+ * (linear in the values) Hermite rule on the same runs, so that Σ_j κ(p + j) = k(p) for
+ * perfect gears at every phase (with tip relief Σ κ_j >= k: the pair springs are compressed
+ * by less than the approach). Friction, the root-stress tracker and the per-pair dynamic
+ * model share the load by these κ_j.
+ *
+ * Load-dependent law (load_dependent): the same tables at every grid torque T_i give the
+ * mesh force F(p, x) through (X_i, F_i), X_i = F_i / k(p, T_i), and each pair's own force
+ * through (X_i, σ_j(p, T_i) F_i) with its load share σ_j (pairs_eval); the shares add up to
+ * 1, so the pairs' forces add up to F(p, x) (with tip relief too: the shares are those of
+ * the relieved load sharing at the mesh deflection X_i).
  *
  * gd_kz_tables: the same tables at several torques, linearly interpolated in torque.
  * SPDX-License-Identifier: GPL-3.0-or-later */
@@ -32,7 +43,8 @@
 #include "stiffness/stiffness_impl.h"
 
 /** Uniform phases per mesh cycle of the default table (k is smooth between the pair
- *  changes; 256 points resolve its curvature to < 1e-5 relative). */
+ *  changes; with the cubic Hermite interpolation 256 points resolve it to < 1e-7
+ *  relative, tests/unit/test_stiffness_pe.c). */
 #define GD_PE_PHASES 256
 /** Width of the step that represents a jump of k, in mesh cycles (~1e-9 of a tooth pass:
  *  far below any integrator step, far above rounding of phases near 1). */
@@ -55,24 +67,36 @@ struct gd_kz_tables {
   gd_stiffness **k; /**< n models */
 };
 
+/* Segment s of the tables is [node_p[s], node_p[s+1]) (s = n_node − 1: [node_p[n−1], 1),
+ * the side of the entry jump at 0). Every function is stored per segment as a cubic in
+ * d = p − node_p[s] (GD_CUBIC_N coefficients), so one segment lookup serves k, every
+ * pair and every grid torque. */
 typedef struct {
-  void *table; /**< state of the "table" model, owned */
-  double eps;  /**< ε_α */
+  double eps; /**< ε_α */
   double breakpoints[GD_PE_MAX_BREAKPOINTS];
-  /* Per-pair secant stiffness κ(a) = F_j / (approach − e_j) of the pair of age a = p + j at
-   * every table phase p (pair_stiffness): sorted ages, piecewise linear between them. */
-  size_t n_age;
-  double *age;   /**< mesh cycles since entry, increasing, in [0, ε_α) */
-  double *kappa; /**< N/m */
-  /* Load-dependent force law (NULL: off): k(p, T_i) over the torque grid and the normal
-   * forces F_i = T_i / r_b1, N. */
-  gd_kz_tables *ld;
-  double *ld_force;
-  /* The table's phase nodes (the same in every column) and, for the load-dependent law,
-   * k(node_j, T_i) at ld_k[j n_col + i]: one segment search serves all columns. */
-  double *node_p;
   size_t n_node;
-  double *ld_k;
+  double *node_p;  /**< n_node phases, node_p[0] = 0 (the entry jump), and node_p[n_node] =
+                        1 (the end of the last segment: a sentinel for the lookup) */
+  int *bucket;     /**< n_node + 1 entries: bucket[b] = last node with node_p <= b / n_node */
+  double n_node_d; /**< n_node as a double (bucket index) */
+  int n_slot;      /**< pairs tabulated per phase: ⌊ε_α⌋ + 1 (at most GD_MESH_MAX_PAIRS) */
+  double *kc;      /**< k(p): [s][GD_CUBIC_N] */
+  /* Per-pair secant stiffness κ_j(p) = F_j / (approach − e_j) of the pair of age p + j:
+   * [s][j][GD_CUBIC_N]; 0 where pair j is not in contact. On the last segment (the entry
+   * jump) slot j runs into slot j + 1 at p = 1: the pair of age p + j is slot j + 1 of the
+   * next cycle. */
+  double *kapc;
+  /* Load share σ_j(p) = F_j / F of the pair of age p + j: [s][j][GD_CUBIC_N], the same rule
+   * (Σ_j σ_j = 1 wherever the node shares add up to 1); used by the load-dependent law. */
+  double *sigc;
+  /* Load-dependent force law (ld NULL: off): the tables at the grid torques, interleaved
+   * per segment, and the normal forces F_i = T_i / r_b1, N. */
+  gd_kz_tables *ld;
+  size_t n_col;
+  size_t ld_home;  /**< the column of the configured torque (where brackets are sought first) */
+  double *ld_force;
+  double *ld_kc;   /**< k(p, T_i): [s][i][GD_CUBIC_N] */
+  double *ld_sigc; /**< σ_j(p, T_i): [s][i][j][GD_CUBIC_N] */
 } pe_state;
 
 static void pe_free(void *state) {
@@ -80,15 +104,15 @@ static void pe_free(void *state) {
   if (st == NULL) {
     return;
   }
-  if (st->table != NULL) {
-    gd_stiffness_type_table.free(st->table);
-  }
-  free(st->age);
-  free(st->kappa);
+  free(st->node_p);
+  free(st->bucket);
+  free(st->kc);
+  free(st->kapc);
+  free(st->sigc);
   gd_kz_tables_destroy(&st->ld);
   free(st->ld_force);
-  free(st->node_p);
-  free(st->ld_k);
+  free(st->ld_kc);
+  free(st->ld_sigc);
   free(st);
 }
 
@@ -97,19 +121,27 @@ static int cmp_double(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-/* Sorts the points (a_i, v_i) by a (insertion sort: the slots are already sorted runs). */
-static void sort_pairs(double *a, double *v, size_t n) {
-  for (size_t i = 1; i < n; ++i) {
-    const double ai = a[i], vi = v[i];
-    size_t j = i;
-    while (j > 0 && a[j - 1] > ai) {
-      a[j] = a[j - 1];
-      v[j] = v[j - 1];
-      --j;
-    }
-    a[j] = ai;
-    v[j] = vi;
+/* Segment holding the wrapped phase p in [0, 1): a uniform bucket, then at most a few steps
+ * (the nodes are uniform except the jump sides; node_p[0] = 0 <= p < 1 = node_p[n] bound
+ * both loops). int, not size_t: the conversion from double is one instruction. */
+static inline size_t pe_segment(const pe_state *st, double p) {
+  int b = (int)(p * st->n_node_d);
+  if (b >= (int)st->n_node) {
+    b = (int)st->n_node - 1;
   }
+  int i = st->bucket[b];
+  while (st->node_p[i] > p) { /* rounding of p·n */
+    --i;
+  }
+  while (st->node_p[i + 1] <= p) {
+    ++i;
+  }
+  return (size_t)i;
+}
+
+/* Length of segment s. */
+static double pe_seg_len(const pe_state *st, size_t s) {
+  return st->node_p[s + 1] - st->node_p[s];
 }
 
 /* Builds the model state into s at pinion torque `torque` with n uniform phases. */
@@ -133,6 +165,11 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
   }
   s->state = st;
   st->eps = eps;
+  st->n_slot = (int)floor(eps) + 1;
+  if (st->n_slot > GD_MESH_MAX_PAIRS) {
+    st->n_slot = GD_MESH_MAX_PAIRS; /* gd_mesh_create refuses such pairs anyway */
+  }
+  const size_t ns = (size_t)st->n_slot;
   /* Jump phases: entry at 0, exit at frac(ε) (none extra for integer ε). */
   double jumps[2] = {0.0, eps - floor(eps)};
   size_t n_jumps = 2;
@@ -140,15 +177,28 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
       jumps[1] < 2.0 * GD_PE_JUMP_WIDTH || jumps[1] > 1.0 - 2.0 * GD_PE_JUMP_WIDTH) {
     n_jumps = 1;
   }
+  double left[2];
+  for (size_t j = 0; j < n_jumps; ++j) {
+    left[j] = jumps[j] > 0.0 ? jumps[j] - GD_PE_JUMP_WIDTH : 1.0 - GD_PE_JUMP_WIDTH;
+  }
   /* Phase list: uniform points away from the jumps, and each jump's two sides. */
   const size_t n_ph = n + 2 * n_jumps;
-  double *ph = malloc(n_ph * sizeof *ph);
+  double *ph = malloc((n_ph + 1) * sizeof *ph); /* + the sentinel 1 */
   double *k = malloc(n_ph * sizeof *k);
-  st->age = malloc(n_ph * GD_MESH_MAX_PAIRS * sizeof *st->age);
-  st->kappa = malloc(n_ph * GD_MESH_MAX_PAIRS * sizeof *st->kappa);
-  if (ph == NULL || k == NULL || st->age == NULL || st->kappa == NULL) {
-    free(ph);
+  double *kap = calloc(n_ph * ns, sizeof *kap);
+  double *sig = calloc(n_ph * ns, sizeof *sig);
+  unsigned char *lin = calloc(n_ph, 1);
+  st->node_p = ph; /* owned by the state from here */
+  st->kc = malloc(n_ph * GD_CUBIC_N * sizeof *st->kc);
+  st->kapc = malloc(n_ph * ns * GD_CUBIC_N * sizeof *st->kapc);
+  st->sigc = malloc(n_ph * ns * GD_CUBIC_N * sizeof *st->sigc);
+  st->bucket = malloc((n_ph + 1) * sizeof *st->bucket);
+  if (ph == NULL || k == NULL || kap == NULL || sig == NULL || lin == NULL || st->kc == NULL ||
+      st->kapc == NULL || st->sigc == NULL || st->bucket == NULL) {
     free(k);
+    free(kap);
+    free(sig);
+    free(lin);
     return gd_error_set(err, GD_ENOMEM, "potential_energy: out of memory");
   }
   size_t np = 0;
@@ -165,14 +215,22 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
   }
   size_t nb = 0;
   for (size_t j = 0; j < n_jumps; ++j) {
-    const double left = jumps[j] > 0.0 ? jumps[j] - GD_PE_JUMP_WIDTH : 1.0 - GD_PE_JUMP_WIDTH;
     ph[np++] = jumps[j];
-    ph[np++] = left;
+    ph[np++] = left[j];
     st->breakpoints[nb++] = jumps[j];
-    st->breakpoints[nb++] = left;
+    st->breakpoints[nb++] = left[j];
   }
   qsort(ph, np, sizeof *ph, cmp_double);
   qsort(st->breakpoints, nb, sizeof st->breakpoints[0], cmp_double);
+  ph[np] = 1.0;
+  st->n_node = np;
+  st->n_node_d = (double)np;
+  /* the segments from a jump's left side to the jump are straight (the jump itself) */
+  for (size_t i = 0; i < np; ++i) {
+    for (size_t j = 0; j < n_jumps; ++j) {
+      lin[i] |= ph[i] == left[j];
+    }
+  }
 
   gd_mesh *mesh = NULL;
   gd_status rc = gd_mesh_create(pair, NULL, &mesh, err);
@@ -188,33 +246,57 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
   for (size_t i = 0; rc == GD_OK && i < np; ++i) {
     gd_mesh_state ms;
     rc = gd_mesh_solve_at(mesh, 0, ph[i], force, &ms, err);
+    if (rc == GD_OK && ms.n_pairs > st->n_slot) {
+      rc = gd_error_set(err, GD_EGEOMETRY, "%d pairs in contact at phase %g, expected <= %d",
+                        ms.n_pairs, ph[i], st->n_slot);
+    }
     k[i] = ms.k_secant;
     for (int j = 0; rc == GD_OK && j < ms.n_pairs; ++j) {
       /* the pair's own spring is compressed by approach − e_j (its separation closes first);
        * with e_j = 0 the κ_j add up to F / approach = k_secant */
       const double d = ms.approach - ms.separation[j];
-      st->age[st->n_age] = ph[i] + (double)j;
-      st->kappa[st->n_age] = d > 0.0 ? ms.load[j] / d : 0.0;
-      st->n_age++;
+      kap[i * ns + (size_t)j] = d > 0.0 ? ms.load[j] / d : 0.0;
+      sig[i * ns + (size_t)j] = ms.share[j];
     }
-  }
-  if (rc == GD_OK) {
-    /* ages of slot j lie in [j, j + 1): sort the (age, κ) pairs by age */
-    sort_pairs(st->age, st->kappa, st->n_age);
   }
   gd_mesh_destroy(&mesh);
   if (rc == GD_OK) {
-    gd_stiffness_params tp = {.model = "table", .table_phase = ph, .table_k = k, .table_n = np};
-    gd_stiffness tmp = {0};
-    rc = gd_stiffness_type_table.create(&tmp, pair, &tp, err);
-    st->table = tmp.state;
-    s->mean = tmp.mean;
-    s->k_min = tmp.k_min;
-    s->k_max = tmp.k_max;
+    /* k and every slot on the same nodes, runs and (linear) tangent rule: Σ_j κ_j = k holds
+     * between the nodes as at them (perfect gears). */
+    gd_hermite_build(np, ph, 1.0, k, 1, k[0], lin, st->kc, GD_CUBIC_N);
+    for (size_t j = 0; j < ns; ++j) {
+      const double y_end = j + 1 < ns ? kap[j + 1] : 0.0; /* slot j + 1 at phase 0 */
+      gd_hermite_build(np, ph, 1.0, kap + j, ns, y_end, lin, st->kapc + j * GD_CUBIC_N,
+                       ns * GD_CUBIC_N);
+      const double s_end = j + 1 < ns ? sig[j + 1] : 0.0;
+      gd_hermite_build(np, ph, 1.0, sig + j, ns, s_end, lin, st->sigc + j * GD_CUBIC_N,
+                       ns * GD_CUBIC_N);
+    }
+    double integral = 0.0, k_min = k[0], k_max = k[0];
+    for (size_t i = 0; i < np; ++i) {
+      const double h = pe_seg_len(st, i);
+      double lo, hi;
+      integral += gd_cubic_integral(st->kc + i * GD_CUBIC_N, h);
+      gd_cubic_range(st->kc + i * GD_CUBIC_N, h, &lo, &hi);
+      k_min = fmin(k_min, lo);
+      k_max = fmax(k_max, hi);
+    }
+    s->mean = integral; /* the cycle has unit length */
+    s->k_min = k_min;
+    s->k_max = k_max;
+    size_t i = 0;
+    for (size_t b = 0; b <= np; ++b) {
+      const double edge = (double)b / (double)np;
+      while (i < np && ph[i] <= edge) {
+        ++i;
+      }
+      st->bucket[b] = i == 0 ? 0 : (int)(i - 1); /* node_p[0] = 0 <= every edge */
+    }
   }
-  st->node_p = ph; /* owned by the state from here */
-  st->n_node = np;
   free(k);
+  free(kap);
+  free(sig);
+  free(lin);
   if (rc != GD_OK) {
     gd_error_prefix(err, "mesh_stiffness.model potential_energy: ");
     return rc;
@@ -226,7 +308,8 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
 
 static double pe_eval(const void *state, double phase) {
   const pe_state *st = state;
-  return gd_stiffness_type_table.eval(st->table, phase);
+  const size_t s = pe_segment(st, phase);
+  return gd_cubic_eval(st->kc + s * GD_CUBIC_N, phase - st->node_p[s]);
 }
 
 /* The torque grid of the load-dependent law: the caller's (or the default multiples of T),
@@ -266,9 +349,34 @@ static gd_status ld_grid(const gd_stiffness_params *params, double *grid, size_t
   return GD_OK;
 }
 
-/* Builds the force-deflection columns and checks that x_i = F_i / k(p, T_i) increases with
- * i at every table node (then also between them: k is linear in p between the same nodes
- * in every column, so F_i k_{i+1} − F_{i+1} k_i is too). */
+/* Deflections X_i = F_i / k(p, T_i) increase with i at every table node and segment
+ * midpoint (a force law that is not monotone in x would have no unique deflection). The
+ * cubic columns share nodes and tangent rule, so F_i k_{i+1} − F_{i+1} k_i is itself such a
+ * cubic; with the margins of a physical grid (X grows by ~ the torque ratio) nodes and
+ * midpoints settle it. */
+static gd_status ld_check(const pe_state *st, const double *grid, gd_error *err) {
+  const size_t nc = st->n_col;
+  for (size_t s = 0; s < st->n_node; ++s) {
+    for (int half = 0; half < 2; ++half) {
+      const double d = 0.5 * (double)half * pe_seg_len(st, s);
+      double x_prev = 0.0;
+      for (size_t i = 0; i < nc; ++i) {
+        const double x = st->ld_force[i] / gd_cubic_eval(st->ld_kc + (s * nc + i) * GD_CUBIC_N, d);
+        if (!(x > x_prev)) {
+          return gd_error_set(err, GD_EINPUT,
+                              "mesh_stiffness.load_dependent: the deflection F/k at %g N m is "
+                              "not larger than at the previous grid torque (phase %g)",
+                              grid[i], st->node_p[s] + d);
+        }
+        x_prev = x;
+      }
+    }
+  }
+  return GD_OK;
+}
+
+/* Builds the force-deflection columns: the tables at the grid torques (the same nodes as
+ * this model: the nodes depend only on ε_α and the phase count), interleaved per segment. */
 static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_params *params,
                           size_t n_phase, gd_error *err) {
   double grid[GD_PE_MAX_GRID];
@@ -281,37 +389,33 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_
   if (rc != GD_OK) {
     return rc;
   }
+  const size_t nn = st->n_node, ns = (size_t)st->n_slot;
+  st->n_col = n;
   st->ld_force = malloc(n * sizeof *st->ld_force);
-  if (st->ld_force == NULL) {
+  st->ld_kc = malloc(nn * n * GD_CUBIC_N * sizeof *st->ld_kc);
+  st->ld_sigc = malloc(nn * n * ns * GD_CUBIC_N * sizeof *st->ld_sigc);
+  if (st->ld_force == NULL || st->ld_kc == NULL || st->ld_sigc == NULL) {
     return gd_error_set(err, GD_ENOMEM, "potential_energy: out of memory");
   }
   const double rb1 = gd_pair_get_geom(pair)->gear[GD_PINION].base_radius;
   for (size_t i = 0; i < n; ++i) {
     st->ld_force[i] = grid[i] / rb1;
-  }
-  (void)n_phase; /* the columns were built on the same phase nodes as this model */
-  const size_t nn = st->n_node;
-  st->ld_k = malloc(nn * n * sizeof *st->ld_k);
-  if (st->ld_k == NULL) {
-    return gd_error_set(err, GD_ENOMEM, "potential_energy: out of memory");
-  }
-  for (size_t j = 0; j < nn; ++j) {
-    const double p = st->node_p[j];
-    double x_prev = 0.0;
-    for (size_t i = 0; i < n; ++i) {
-      const double kk = pe_eval(st->ld->k[i]->state, p);
-      st->ld_k[j * n + i] = kk;
-      const double x = st->ld_force[i] / kk;
-      if (!(x > x_prev)) {
-        return gd_error_set(err, GD_EINPUT,
-                            "mesh_stiffness.load_dependent: the deflection F/k at %g N m is not "
-                            "larger than at the previous grid torque (phase %g)",
-                            grid[i], p);
-      }
-      x_prev = x;
+    if (grid[i] == params->torque) {
+      st->ld_home = i;
+    }
+    const pe_state *col = st->ld->k[i]->state;
+    if (col->n_node != nn || col->n_slot != st->n_slot ||
+        memcmp(col->node_p, st->node_p, (nn + 1) * sizeof *st->node_p) != 0) {
+      return gd_error_set(err, GD_EINVAL, "load-dependent tables on different phase nodes");
+    }
+    for (size_t s = 0; s < nn; ++s) {
+      memcpy(st->ld_kc + (s * n + i) * GD_CUBIC_N, col->kc + s * GD_CUBIC_N,
+             GD_CUBIC_N * sizeof *st->ld_kc);
+      memcpy(st->ld_sigc + (s * n + i) * ns * GD_CUBIC_N, col->sigc + s * ns * GD_CUBIC_N,
+             ns * GD_CUBIC_N * sizeof *st->ld_sigc);
     }
   }
-  return GD_OK;
+  return ld_check(st, grid, err);
 }
 
 static gd_status pe_create(gd_stiffness *s, const gd_pair *pair, const gd_stiffness_params *params,
@@ -328,42 +432,60 @@ static gd_status pe_create(gd_stiffness *s, const gd_pair *pair, const gd_stiffn
   return rc;
 }
 
-/* F(p, x): walk up the grid until the bracket x_{i−1} < x <= x_i (x_{−1} = 0, F_{−1} = 0),
- * interpolate linearly in x; above the last point, extend the last segment. */
+/* Column k_i = k(p, T_i) of the grid at one phase (cubics kc at offset d), evaluated once
+ * and kept in kcol (NaN = not yet): the pairs of one flank share them. */
+static inline double ld_col(const double *kc, double d, double *kcol, size_t i) {
+  if (isnan(kcol[i])) {
+    kcol[i] = gd_cubic_eval(kc + i * GD_CUBIC_N, d);
+  }
+  return kcol[i];
+}
+
+/* The bracket of deflection x among the points X_i = F_i / k_i of the grid at one phase:
+ * returns i with X_{i−1} < x <= X_i (the last i above the grid) and *r, the position of x
+ * in it: (x − X_{i−1}) / (X_i − X_{i−1}), with X_{−1} = 0 for i = 0. The walk starts at the
+ * configured torque's column (the deflections stay near it) and needs no division until
+ * the bracket is found (x <= X_i ⟺ x k_i <= F_i); then one:
+ * r = (x k_{i−1} − F_{i−1}) k_i / (F_i k_{i−1} − F_{i−1} k_i). */
+static inline size_t ld_bracket(const pe_state *st, const double *kc, double d, double x,
+                                double *kcol, double *r) {
+  const size_t n = st->n_col;
+  const double *f = st->ld_force;
+  size_t i = st->ld_home;
+  while (i + 1 < n && x * ld_col(kc, d, kcol, i) > f[i]) {
+    ++i;
+  }
+  while (i > 0 && x * ld_col(kc, d, kcol, i - 1) <= f[i - 1]) {
+    --i;
+  }
+  const double k_i = ld_col(kc, d, kcol, i);
+  if (i == 0) {
+    *r = x * k_i / f[0]; /* through the origin */
+  } else {
+    const double k_lo = ld_col(kc, d, kcol, i - 1);
+    *r = (x * k_lo - f[i - 1]) * k_i / (f[i] * k_lo - f[i - 1] * k_i);
+  }
+  return i;
+}
+
+/* Marks the n columns of kcol as not yet evaluated. */
+static inline void ld_cols_reset(double *kcol, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    kcol[i] = NAN;
+  }
+}
+
+/* F(p, x): piecewise linear in x through (X_i, F_i), through the origin below the first
+ * point, the last segment extended above the last. */
 static double pe_load_force(const void *state, double p, double x) {
   const pe_state *st = state;
-  const size_t n = st->ld->n, nn = st->n_node;
-  const double *node = st->node_p;
-  /* segment of p among the nodes (node[0] = 0; the last segment wraps to 1) */
-  size_t lo = nn - 1, hi = 0;
-  double w;
-  if (p >= node[nn - 1]) {
-    w = (p - node[nn - 1]) / (1.0 + node[0] - node[nn - 1]);
-  } else {
-    lo = 0;
-    hi = nn - 1; /* node[lo] <= p < node[hi] */
-    while (hi - lo > 1) {
-      const size_t mid = lo + (hi - lo) / 2;
-      if (node[mid] <= p) {
-        lo = mid;
-      } else {
-        hi = mid;
-      }
-    }
-    w = (p - node[lo]) / (node[hi] - node[lo]);
-  }
-  const double *ka = st->ld_k + lo * n, *kb = st->ld_k + hi * n;
-  double x_lo = 0.0, f_lo = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const double f_i = st->ld_force[i];
-    const double x_i = f_i / (ka[i] + w * (kb[i] - ka[i]));
-    if (x <= x_i || i + 1 == n) {
-      return f_lo + (f_i - f_lo) * ((x - x_lo) / (x_i - x_lo));
-    }
-    x_lo = x_i;
-    f_lo = f_i;
-  }
-  return 0.0; /* not reached: n >= 1 */
+  const size_t s = pe_segment(st, p);
+  double kcol[GD_PE_MAX_GRID], r;
+  ld_cols_reset(kcol, st->n_col);
+  const size_t i =
+      ld_bracket(st, st->ld_kc + s * st->n_col * GD_CUBIC_N, p - st->node_p[s], x, kcol, &r);
+  const double f_lo = i > 0 ? st->ld_force[i - 1] : 0.0;
+  return f_lo + (st->ld_force[i] - f_lo) * r;
 }
 
 static int pe_pairs(const void *state, double phase) {
@@ -375,28 +497,76 @@ static int pe_pairs(const void *state, double phase) {
   return n;
 }
 
-/* κ(age): linear between the tabulated ages, constant from the last one to ε_α (a gap of
- * GD_PE_JUMP_WIDTH), 0 outside [0, ε_α). */
+/* κ(age): slot ⌊a⌋ of the segment of frac(a), 0 outside [0, ε_α). */
 static double pe_pair(const void *state, double a) {
   const pe_state *st = state;
-  const size_t n = st->n_age;
-  if (!(a >= 0.0) || !(a < st->eps) || n == 0) {
+  if (!(a >= 0.0) || !(a < st->eps)) {
     return 0.0;
   }
-  if (a >= st->age[n - 1]) {
-    return st->kappa[n - 1];
+  const int j = (int)a; /* = ⌊a⌋ for a >= 0 */
+  if (j >= st->n_slot) {
+    return 0.0;
   }
-  size_t lo = 0, hi = n - 1; /* age[lo] <= a < age[hi] */
-  while (hi - lo > 1) {
-    const size_t mid = lo + (hi - lo) / 2;
-    if (st->age[mid] <= a) {
-      lo = mid;
-    } else {
-      hi = mid;
+  const double p = a - (double)j;
+  const size_t s = pe_segment(st, p);
+  return gd_cubic_eval(st->kapc + (s * (size_t)st->n_slot + (size_t)j) * GD_CUBIC_N,
+                       p - st->node_p[s]);
+}
+
+/* The pairs of ages a0 + j with one segment lookup (they share frac(a0)); the load-dependent
+ * force of pair j through (X_i, σ_ij F_i) on the same brackets as pe_load_force, the grid
+ * columns k_i evaluated once for all pairs. */
+static void pe_pairs_eval(const void *state, double a0, int n, const double *u, double *kappa,
+                          double *force) {
+  const pe_state *st = state;
+  double j0 = 0.0, p = a0;
+  if (!(a0 >= 0.0 && a0 < 1.0)) { /* the callers' usual a0 is a wrapped phase */
+    j0 = floor(a0);
+    p = a0 - j0;
+    if (!(p < 1.0)) { /* rounding of a tiny negative a0 */
+      p = 0.0;
+      j0 += 1.0;
     }
   }
-  const double w = (a - st->age[lo]) / (st->age[hi] - st->age[lo]);
-  return (1.0 - w) * st->kappa[lo] + w * st->kappa[hi];
+  const size_t s = pe_segment(st, p);
+  const double d = p - st->node_p[s];
+  const size_t ns = (size_t)st->n_slot;
+  const double *kap = st->kapc + s * ns * GD_CUBIC_N;
+  const int slot0 = (int)j0;
+  for (int j = 0; j < n; ++j) {
+    const double a = a0 + (double)j;
+    const int slot = slot0 + j;
+    kappa[j] = a >= 0.0 && a < st->eps && slot >= 0 && slot < st->n_slot
+                   ? gd_cubic_eval(kap + slot * GD_CUBIC_N, d)
+                   : 0.0;
+  }
+  if (u == NULL || force == NULL) {
+    return;
+  }
+  if (st->ld == NULL) {
+    for (int j = 0; j < n; ++j) {
+      force[j] = u[j] > 0.0 && kappa[j] > 0.0 ? kappa[j] * u[j] : 0.0;
+    }
+    return;
+  }
+  const size_t nc = st->n_col;
+  const double *kc = st->ld_kc + s * nc * GD_CUBIC_N;
+  const double *sig = st->ld_sigc + s * nc * ns * GD_CUBIC_N;
+  double kcol[GD_PE_MAX_GRID], r;
+  ld_cols_reset(kcol, nc);
+  for (int j = 0; j < n; ++j) {
+    if (!(u[j] > 0.0) || !(kappa[j] > 0.0)) {
+      force[j] = 0.0;
+      continue;
+    }
+    const size_t slot = (size_t)(slot0 + j);
+    const size_t i = ld_bracket(st, kc, d, u[j], kcol, &r);
+    const double f_i = gd_cubic_eval(sig + (i * ns + slot) * GD_CUBIC_N, d) * st->ld_force[i];
+    const double f_lo =
+        i > 0 ? gd_cubic_eval(sig + ((i - 1) * ns + slot) * GD_CUBIC_N, d) * st->ld_force[i - 1]
+              : 0.0;
+    force[j] = f_lo + (f_i - f_lo) * r;
+  }
 }
 
 const gd_stiffness_type gd_stiffness_type_potential_energy = {
@@ -408,6 +578,7 @@ const gd_stiffness_type gd_stiffness_type_potential_energy = {
     .linear_between_breakpoints = 0,
     .pair_stiffness = pe_pair,
     .load_force = pe_load_force,
+    .pairs_eval = pe_pairs_eval,
 };
 
 /* ---- Tables over a torque grid ------------------------------------------------------- */

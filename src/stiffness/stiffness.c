@@ -107,6 +107,26 @@ double gd_stiffness_pair_stiffness(const gd_stiffness *s, double age) {
   return s->type->pair_stiffness(s->state, age);
 }
 
+void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n, const double *u,
+                             double *kappa, double *force) {
+  if (s->type->pairs_eval != NULL) {
+    s->type->pairs_eval(s->state, age0, n, u, kappa, force);
+    return;
+  }
+  for (int j = 0; j < n; ++j) {
+    kappa[j] = gd_stiffness_pair_stiffness(s, age0 + (double)j);
+    if (u != NULL && force != NULL) {
+      force[j] = u[j] > 0.0 && kappa[j] > 0.0 ? kappa[j] * u[j] : 0.0;
+    }
+  }
+}
+
+double gd_stiffness_pair_load_force(const gd_stiffness *s, double age, double d) {
+  double kappa = 0.0, force = 0.0;
+  gd_stiffness_pairs_eval(s, age, 1, &d, &kappa, &force);
+  return force;
+}
+
 int gd_stiffness_load_dependent(const gd_stiffness *s) { return s->load_dependent; }
 
 double gd_stiffness_load_force(const gd_stiffness *s, double phase, double x) {

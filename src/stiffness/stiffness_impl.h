@@ -43,12 +43,35 @@ struct gd_stiffness_type {
   /** Optional: elastic mesh force F(phase, x), N, at deflection x >= 0 (m) from the
    *  force-deflection relation over a torque grid; used only when s->load_dependent. */
   double (*load_force)(const void *state, double phase, double x);
+  /** Optional (with pair_stiffness): the pairs of one flank at once, with one table lookup
+   *  (gd_stiffness_pairs_eval). */
+  void (*pairs_eval)(const void *state, double age0, int n, const double *u, double *kappa,
+                     double *force);
 };
 
 /** Stiffness of one tooth pair that entered contact `age` mesh cycles ago, N/m, or −1 if the
  *  model does not resolve single pairs. Used by the friction model for the load share of
  *  each pair (src/dynamics/friction.c). */
 double gd_stiffness_pair_stiffness(const gd_stiffness *s, double age);
+
+/** The tooth pairs of ages age0 + j, j = 0…n−1 (pairs of one flank at one phase: they share
+ *  frac(age0)), with one table lookup. kappa[j] = κ(age0 + j), N/m, at the configured load
+ *  (0 outside [0, ε_α); −1 each if the model does not resolve single pairs). If u and force
+ *  are not NULL: force[j] = the elastic force of pair j at its own deflection u[j] (m), N:
+ *  P(age0 + j, u[j]) of a load-dependent model (gd_stiffness_pair_load_force), else
+ *  κ u[j]; 0 for u[j] <= 0 or kappa[j] <= 0. Pure, thread-safe. */
+void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n, const double *u,
+                             double *kappa, double *force);
+
+/** Elastic force of one tooth pair of age `age` (mesh cycles since it entered contact) at its
+ *  own deflection d (m; <= 0 gives 0), N. Load-dependent model: the pair's static
+ *  force-deflection relation, piecewise linear in d through the points (X_i, σ_i(age) F_i)
+ *  of the torque grid: F_i = T_i / r_b1, X_i = F_i / k(p, T_i) the mesh deflection at grid
+ *  torque T_i and phase p = frac(age), σ_i its load share F_j / F there; through the origin
+ *  below the first point, the last segment extended above the last. The shares of the pairs
+ *  in contact at a phase add up to 1, so Σ_j of it is gd_stiffness_load_force(p, x)
+ *  (docs/stiffness.md). Otherwise κ(age) d (0 out of contact). Pure, thread-safe. */
+double gd_stiffness_pair_load_force(const gd_stiffness *s, double age, double d);
 
 /** 1 if the model carries a load-dependent force law (potential_energy with
  *  params.load_dependent), 0 otherwise. */
@@ -59,6 +82,30 @@ int gd_stiffness_load_dependent(const gd_stiffness *s);
  *  T_i / r_b1), through the origin below the first, the last segment extended above the
  *  last. Without load dependence: k(phase) x. Pure, thread-safe. */
 double gd_stiffness_load_force(const gd_stiffness *s, double phase, double x);
+
+/* ---- C1 piecewise-cubic Hermite tables (hermite.c) ---------------------------------- */
+
+/** Coefficients per cubic segment: v(d) = c0 + d (c1 + d (c2 + d c3)), d = x − x_s. */
+#define GD_CUBIC_N 4
+
+/** Builds the C1 piecewise-cubic Hermite interpolant with Bessel (three-point) tangents of
+ *  the n nodes x[0] < … < x[n−1] (values y[i·y_stride]); segment s = [x_s, x_{s+1}) for
+ *  s < n − 1 and s = n − 1 is [x_{n−1}, x_end) ending at the value y_end. Segments with
+ *  linear[s] != 0 (linear may be NULL) are straight lines (the two sides of a jump): the
+ *  smooth runs between them get one-sided three-point tangents at their ends, so a run is
+ *  never smoothed across a jump. The tangents are linear in the values: interpolants of
+ *  node values that add up add up everywhere. Writes GD_CUBIC_N coefficients of segment s
+ *  at c + s·c_stride. */
+void gd_hermite_build(size_t n, const double *x, double x_end, const double *y, size_t y_stride,
+                      double y_end, const unsigned char *linear, double *c, size_t c_stride);
+/** ∫_0^h of one cubic segment. */
+double gd_cubic_integral(const double *c, double h);
+/** Minimum and maximum of one cubic segment over [0, h]. */
+void gd_cubic_range(const double *c, double h, double *lo, double *hi);
+/** Value of one cubic segment at d (Horner). */
+static inline double gd_cubic_eval(const double *c, double d) {
+  return c[0] + d * (c[1] + d * (c[2] + d * c[3]));
+}
 
 extern const gd_stiffness_type gd_stiffness_type_iso6336;
 extern const gd_stiffness_type gd_stiffness_type_table;

@@ -33,6 +33,15 @@ static void test_defaults_and_values(void **state) {
   assert_int_equal(sp.n_torque_grid, 5);
   assert_true(sp.torque_grid[0] == 100.0 && sp.torque_grid[4] == 2000.0);
   gd_config_free(&cfg);
+  /* with the per-pair contact model too (each pair its own force-deflection relation) */
+  assert_int_equal(gd_config_load_string("mesh_stiffness: {model: potential_energy, "
+                                         "load_dependent: true}\ncontact: {model: per_pair}\n",
+                                         "p.yaml", NULL, NULL, 0, &cfg, &err),
+                   GD_OK);
+  sp = gd_config_stiffness_params(&cfg);
+  assert_int_equal(sp.load_dependent, 1);
+  assert_int_equal(cfg.model.contact_model, GD_CONTACT_MODEL_PER_PAIR);
+  gd_config_free(&cfg);
 }
 
 static void expect_error(const char *yaml, const char *needle) {
@@ -49,9 +58,6 @@ static void test_errors(void **state) {
   expect_error("mesh_stiffness: {load_dependent: true}\n",
                "e.yaml:1: mesh_stiffness.load_dependent: true needs mesh_stiffness.model "
                "potential_energy");
-  expect_error("mesh_stiffness: {model: potential_energy, load_dependent: true}\n"
-               "contact: {model: per_pair}\n",
-               "needs contact.model lumped");
   expect_error("mesh_stiffness: {load_dependent: yes}\n", "mesh_stiffness.load_dependent");
   expect_error("mesh_stiffness:\n  torque_grid_Nm: [500, 100]\n",
                "e.yaml:2: mesh_stiffness.torque_grid_Nm: value 2 = 100");

@@ -22,8 +22,11 @@
  *    moves by less than 40 % from the load-independent one (the secant stiffness changes by
  *    a few per cent over the force range of the resonance; the hardening widens the
  *    down-sweep branch, measured +20 %; a change of the order of 1 would be a bug).
+ * 5. Per-pair form (contact.model per_pair): the pairs' own force-deflection relations add
+ *    up to F(p, x) (1e-9), and a sweep through the main resonance reduces to the lumped
+ *    load-dependent model (K_v within 5e-4; the issue asks 0.5 %).
  * SPDX-License-Identifier: GPL-3.0-or-later */
-#include "stiffness/stiffness_impl.h" /* gd_stiffness_load_force */
+#include "stiffness/stiffness_impl.h" /* gd_stiffness_load_force, gd_stiffness_pair_load_force */
 #include "test_support.h"
 
 static const double grid[] = {100.0, 250.0, 500.0, 1000.0, 2000.0}; /* N·m, the paper's range */
@@ -104,7 +107,7 @@ static void test_force_law(void **state) {
                 gd_stiffness_mean(s), mean_hi, 100.0 * (mean_hi / gd_stiffness_mean(s) - 1.0),
                 gd_stiffness_mean(col[0]));
   assert_true(mean_hi > 1.01 * gd_stiffness_mean(s));
-  /* the uniform-phase average of a piecewise-linear table vs its exact mean: 1e-3 */
+  /* the uniform-phase average of the cubic table vs its exact mean: 1e-3 */
   assert_rel(mean_hi, gd_stiffness_mean(col[4]), 1e-3);
   /* a grid without the configured torque gets it inserted: same law at T's points */
   const double g2[] = {100.0, 2000.0};
@@ -193,12 +196,6 @@ static void test_configured_torque(void **state) {
    * load-dependent law's tangent stiffness acts: measured difference 1.2e-3) */
   assert_true(p0.dynamic_factor < 1.01 && p1.dynamic_factor < 1.01);
   assert_rel(p1.dynamic_factor, p0.dynamic_factor, 2e-3);
-  /* the per-pair model does not take the load-dependent law */
-  gd_model_params mq = mp;
-  mq.contact_model = GD_CONTACT_MODEL_PER_PAIR;
-  gd_model *bad = NULL;
-  assert_int_equal(gd_model_create(c1.pair, c1.stiffness, &mq, &bad, &err), GD_EINPUT);
-  assert_null(bad);
   gd_test_case_free(&c0);
   gd_test_case_free(&c1);
 }
@@ -252,9 +249,122 @@ static void test_sweep(void **state) {
   gd_test_case_free(&c1);
 }
 
+/* Per-pair form: every pair's own force-deflection relation P(a, u) through
+ * (X_i, κ_i(a) X_i). Reference: the lumped law F(p, x) of the same model, an independent
+ * evaluation path (mesh columns, not pair columns). For perfect gears the pairs in contact at
+ * phase p share the deflection x and Σ_j κ_i(p + j) = k(p, T_i) at every grid torque
+ * (same nodes and linear tangent rule), so Σ_j P(p + j, x) = F(p, x): to the residual of the
+ * load sharing (Σ_j F_j = F at the nodes to its Newton tolerance; measured 1.3e-12), 1e-9 as
+ * for Σ_j κ_j = k in tests/unit/test_stiffness_pe_pairs.c. Outside [0, ε_α) a pair carries
+ * nothing; at u <= 0 neither. */
+static void test_pair_law_sums_to_mesh_law(void **state) {
+  (void)state;
+  gd_pair_params pps[2] = {gd_test_paper_pair(), gd_test_hcr_pair()};
+  for (int c = 0; c < 2; ++c) {
+    gd_pair *pair = NULL;
+    gd_error err = {0};
+    assert_int_equal(gd_pair_create(&pps[c], &pair, &err), GD_OK);
+    const gd_pair_geom *g = gd_pair_get_geom(pair);
+    const double rb1 = g->gear[GD_PINION].base_radius, eps = g->contact_ratio;
+    gd_stiffness_params sp = ld_params(500.0);
+    gd_stiffness *s = make(pair, &sp);
+    double worst = 0.0;
+    for (int i = 0; i < 997; ++i) {
+      const double p = fmod(0.5 + (double)i * 0.6180339887498949, 1.0);
+      const double x_max = 1.5 * grid[N_GRID - 1] / rb1 / gd_stiffness_eval(s, p);
+      for (int k = 1; k <= 12; ++k) {
+        const double x = x_max * (double)k / 12.0;
+        double sum = 0.0;
+        for (int j = 0; j < 4; ++j) {
+          const double fj = gd_stiffness_pair_load_force(s, p + j, x);
+          assert_true((p + j < eps) == (fj > 0.0));
+          sum += fj;
+        }
+        const double want = gd_stiffness_load_force(s, p, x);
+        worst = fmax(worst, fabs(sum / want - 1.0));
+        assert_rel(sum, want, 1e-9);
+      }
+    }
+    print_message("%s: max |sum_j P_j / F - 1| = %.2e\n", c == 0 ? "Table 1" : "HCR", worst);
+    assert_true(gd_stiffness_pair_load_force(s, 0.3, 0.0) == 0.0);
+    assert_true(gd_stiffness_pair_load_force(s, -0.1, 1e-5) == 0.0);
+    assert_true(gd_stiffness_pair_load_force(s, eps, 1e-5) == 0.0);
+    /* without load dependence the pair law is κ(a) u */
+    gd_stiffness_params s0 = {.model = "potential_energy", .torque = 500.0};
+    gd_stiffness *lin = make(pair, &s0);
+    assert_rel(gd_stiffness_pair_load_force(lin, 0.4, 3e-5),
+               gd_stiffness_pair_stiffness(lin, 0.4) * 3e-5, 1e-15);
+    gd_stiffness_destroy(&lin);
+    gd_stiffness_destroy(&s);
+    gd_pair_destroy(&pair);
+  }
+}
+
+/* Issue 3: "per-pair dynamics reduce to the lumped model when errors are zero (same Kv
+ * within 0.5 %)", here with the load-dependent law on both. Through the main resonance
+ * (contact loss, K_v up to ≈ 3) the forces agree to rounding; the per-pair model also stops
+ * at the back-flank breakpoints, which changes the step sequence and where the maximum is
+ * picked up (as with the linear law: tests/validation/test_per_pair.c, measured there
+ * 1.7e-4). Points with back-flank contact are skipped (its phasing differs by design).
+ * Tolerance 5e-4, 10x inside the issue's 0.5 %. */
+#define GD_LD_REDUCTION_TOL 5e-4
+
+static void test_per_pair_reduces_to_lumped(void **state) {
+  (void)state;
+  gd_pair_params pp = gd_test_paper_pair();
+  gd_stiffness_params sp = ld_params(500.0);
+  gd_model_params mp = gd_test_model_params();
+  gd_test_case lumped, pairs;
+  gd_test_case_make(&lumped, &pp, &sp, &mp);
+  mp.contact_model = GD_CONTACT_MODEL_PER_PAIR;
+  gd_test_case_make(&pairs, &pp, &sp, &mp);
+  assert_int_equal(gd_model_contact_model(pairs.model), GD_CONTACT_MODEL_PER_PAIR);
+  const double w0 = gd_model_main_resonance_speed(lumped.model);
+  gd_sweep_params p = gd_sweep_params_default();
+  p.from_speed = 0.5 * w0;
+  p.to_speed = 1.1 * w0;
+  p.points = 5;
+  p.down = 0;
+  p.steady.settle_cycles = 60;
+  p.steady.record_cycles = 30;
+  gd_sweep_result *a = NULL, *b = NULL;
+  gd_error err;
+  assert_int_equal(gd_sweep_run(lumped.model, &p, NULL, NULL, &a, &err), GD_OK);
+  assert_int_equal(gd_sweep_run(pairs.model, &p, NULL, NULL, &b, &err), GD_OK);
+  double worst = 0.0;
+  int compared = 0, with_loss = 0;
+  for (unsigned i = 0; i < a->n; ++i) {
+    const gd_point *pa = &a->up[i], *pb = &b->up[i];
+    print_message("%7.1f rpm: Kv %.9f (lumped) / %.9f (per pair)  loss %.4f / %.4f  back %.4f / "
+                  "%.4f\n",
+                  pa->pinion_speed / GD_TEST_RPM, pa->dynamic_factor, pb->dynamic_factor,
+                  pa->contact_loss_fraction, pb->contact_loss_fraction, pa->back_contact_fraction,
+                  pb->back_contact_fraction);
+    if (pa->back_contact_fraction > 0.0 || pb->back_contact_fraction > 0.0) {
+      continue;
+    }
+    const double rel = fabs(pb->dynamic_factor / pa->dynamic_factor - 1.0);
+    worst = fmax(worst, rel);
+    assert_true(rel < GD_LD_REDUCTION_TOL);
+    compared++;
+    with_loss |= pa->contact_loss_fraction > 0.0;
+  }
+  print_message("load-dependent per pair vs lumped: worst relative Kv difference %.3g over %d "
+                "points\n",
+                worst, compared);
+  assert_true(compared >= 3);
+  assert_true(with_loss);
+  gd_sweep_result_destroy(&a);
+  gd_sweep_result_destroy(&b);
+  gd_test_case_free(&lumped);
+  gd_test_case_free(&pairs);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_force_law),
+      cmocka_unit_test(test_pair_law_sums_to_mesh_law),
+      cmocka_unit_test(test_per_pair_reduces_to_lumped),
       cmocka_unit_test(test_configured_torque),
       cmocka_unit_test(test_sweep),
   };
