@@ -122,16 +122,18 @@ double gd_root_track_contact_ratio(const gd_root_track *t) { return t->eps; }
 /* Weights of the pairs at wrapped phase w (pair j of age w + j); returns their count. */
 static int pair_weights(const gd_root_track *t, double w, double *weight, double *total) {
   int n = 0;
+  while (n < GD_ROOT_TRACK_MAX_PAIRS && w + (double)n < t->eps) {
+    ++n;
+  }
+  if (t->resolves_pairs) {
+    gd_stiffness_pairs_eval(t->stiffness, w, n, NULL, weight, NULL); /* one table lookup */
+  }
   *total = 0.0;
-  for (int j = 0; j < GD_ROOT_TRACK_MAX_PAIRS; ++j) {
-    const double age = w + (double)j;
-    if (age >= t->eps) {
-      break;
+  for (int j = 0; j < n; ++j) {
+    if (!t->resolves_pairs) {
+      weight[j] = 1.0;
     }
-    const double k = t->resolves_pairs ? gd_stiffness_pair_stiffness(t->stiffness, age) : 1.0;
-    weight[j] = k;
-    *total += k;
-    n++;
+    *total += weight[j];
   }
   return n;
 }

@@ -177,13 +177,15 @@ typedef struct {
 } gd_pkin;
 
 /* What pairs_kin evaluates: the right-hand side needs the back slots only while a back pair
- * is loaded and the load-dependent forces only of the loaded pairs; the observers all. */
-enum { GD_PKIN_RHS = 0, GD_PKIN_ALL = 1 };
+ * is loaded and the load-dependent forces only of the loaded pairs; the mesh observer also
+ * the working pairs' forces at any positive deflection (their secant stiffness); the pair
+ * observer everything. */
+enum { GD_PKIN_RHS = 0, GD_PKIN_OBS = 1, GD_PKIN_ALL = 2 };
 
 static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd_pkin *q) {
   const gd_pairs *pp = m->pairs;
   const int n = pp->n;
-  const int all = what == GD_PKIN_ALL;
+  const int all = what == GD_PKIN_ALL, all_w = what != GD_PKIN_RHS;
   const int back = all || pp->on_b != 0;
   gd_model_common_kin(m, t, y, &q->phase, &q->te, &q->x, &q->xdot);
   q->pk = gd_model_window_phase(m, q->phase);
@@ -218,7 +220,7 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
       q->fb_el[j] = 0.0;
       if (ld) {
         const unsigned bit = 1u << j;
-        uw[j] = all || (pp->on_w & bit) ? q->x + q->ew[j] : 0.0;
+        uw[j] = all_w || (pp->on_w & bit) ? q->x + q->ew[j] : 0.0;
         ub[j] = all || (pp->on_b & bit) ? -(q->x + m->backlash + q->eb[j]) : 0.0;
       }
     }
@@ -428,7 +430,7 @@ gd_contact gd_pairs_contact(const gd_model *m) {
 
 void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs *obs) {
   gd_pkin q;
-  pairs_kin(m, t, y, GD_PKIN_ALL, &q);
+  pairs_kin(m, t, y, GD_PKIN_OBS, &q);
   double f_flank = 0.0;
   obs->time = t;
   obs->mesh_phase = q.phase;

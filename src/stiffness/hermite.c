@@ -93,6 +93,28 @@ void gd_hermite_build(size_t n, const double *x, double x_end, const double *y, 
   }
 }
 
+void gd_bessel_tangents(size_t n, const double *x, const double *y, double *m) {
+  if (n == 2) {
+    m[0] = m[1] = (y[1] - y[0]) / (x[1] - x[0]);
+    return;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (i == 0) { /* the parabola through nodes 0, 1, 2 at 0 */
+      const double h = x[1] - x[0], h1 = x[2] - x[1];
+      const double d = (y[1] - y[0]) / h, d1 = (y[2] - y[1]) / h1;
+      m[i] = d - h * (d1 - d) / (h + h1);
+    } else if (i + 1 == n) { /* through n−3, n−2, n−1 at n−1 */
+      const double hm = x[i - 1] - x[i - 2], h = x[i] - x[i - 1];
+      const double dm = (y[i - 1] - y[i - 2]) / hm, d = (y[i] - y[i - 1]) / h;
+      m[i] = d + h * (d - dm) / (hm + h);
+    } else { /* Bessel: through i−1, i, i+1 at i */
+      const double h = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
+      const double d = (y[i] - y[i - 1]) / h, d1 = (y[i + 1] - y[i]) / h1;
+      m[i] = (h1 * d + h * d1) / (h + h1);
+    }
+  }
+}
+
 double gd_cubic_integral(const double *c, double h) {
   return h * (c[0] + h * (c[1] / 2.0 + h * (c[2] / 3.0 + h * c[3] / 4.0)));
 }

@@ -97,6 +97,12 @@ typedef struct {
   double *ld_force;
   double *ld_kc;   /**< k(p, T_i): [s][i][GD_CUBIC_N] */
   double *ld_sigc; /**< σ_j(p, T_i): [s][i][j][GD_CUBIC_N] */
+  /* Tangents dF/dx of the force-deflection relation at its nodes X_0 … X_{n−1} (index
+   * t = 0 … n−1): of the mesh, [s][t][GD_CUBIC_N], and of each pair, [s][t][j][GD_CUBIC_N]
+   * (the pairs' add up to the mesh's). */
+  double *ld_tc;
+  double *ld_tauc;
+  unsigned char *lin; /**< n_node flags: segment s is a jump (straight) */
 } pe_state;
 
 static void pe_free(void *state) {
@@ -113,6 +119,9 @@ static void pe_free(void *state) {
   free(st->ld_force);
   free(st->ld_kc);
   free(st->ld_sigc);
+  free(st->ld_tc);
+  free(st->ld_tauc);
+  free(st->lin);
   free(st);
 }
 
@@ -296,7 +305,7 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
   free(k);
   free(kap);
   free(sig);
-  free(lin);
+  st->lin = lin; /* owned by the state (the load-dependent tables reuse it) */
   if (rc != GD_OK) {
     gd_error_prefix(err, "mesh_stiffness.model potential_energy: ");
     return rc;
@@ -375,8 +384,69 @@ static gd_status ld_check(const pe_state *st, const double *grid, gd_error *err)
   return GD_OK;
 }
 
+/* Fritsch & Carlson (1980): a cubic Hermite segment with end tangents m0, m1 on data of
+ * secant slope Δ > 0 is monotone if 0 <= m0/Δ, m1/Δ <= 3 (their sufficient region). */
+#define GD_PE_MONOTONE_RATIO 3.0
+
+/* Tangents of the force-deflection relations at one phase node s: the nodes (X_i, F_i) of
+ * the mesh and (X_i, σ_ij F_i) of every pair, by the three-point rule (linear in the values:
+ * the pairs' tangents add up to the mesh's). The origin is not a node: below X_0 the
+ * relation is the secant line (tip relief makes the low-load end so convex that a cubic
+ * from the origin would dip). Checks the mesh's monotonicity (Fritsch–Carlson) on every
+ * cubic segment. */
+static gd_status ld_node_tangents(pe_state *st, size_t s, const double *grid, double *tn,
+                                  double *taun, gd_error *err) {
+  const size_t n = st->n_col, ns = (size_t)st->n_slot;
+  double x[GD_PE_MAX_GRID], y[GD_PE_MAX_GRID], m[GD_PE_MAX_GRID];
+  for (size_t i = 0; i < n; ++i) {
+    const pe_state *col = st->ld->k[i]->state;
+    x[i] = st->ld_force[i] / col->kc[s * GD_CUBIC_N];
+    y[i] = st->ld_force[i];
+  }
+  if (n == 1) {
+    m[0] = y[0] / x[0]; /* one point: the straight line through the origin */
+  } else {
+    gd_bessel_tangents(n, x, y, m);
+  }
+  for (size_t t = 0; t < n; ++t) {
+    tn[s * n + t] = m[t];
+  }
+  for (size_t t = 0; t + 1 < n; ++t) {
+    const double slope = (y[t + 1] - y[t]) / (x[t + 1] - x[t]);
+    const double a = m[t] / slope, b = m[t + 1] / slope;
+    if (!(a >= 0.0 && a <= GD_PE_MONOTONE_RATIO && b >= 0.0 && b <= GD_PE_MONOTONE_RATIO)) {
+      return gd_error_set(err, GD_EINPUT,
+                          "mesh_stiffness.load_dependent: the force-deflection relation is not "
+                          "monotone between %g and %g N m (phase %g): tangent/secant %g, %g",
+                          grid[t], grid[t + 1], st->node_p[s], a, b);
+    }
+  }
+  if (!(m[n - 1] > 0.0)) {
+    return gd_error_set(err, GD_EINPUT,
+                        "mesh_stiffness.load_dependent: tangent stiffness %g N/m <= 0 at %g N m "
+                        "(phase %g)",
+                        m[n - 1], grid[n - 1], st->node_p[s]);
+  }
+  for (size_t j = 0; j < ns; ++j) {
+    for (size_t i = 0; i < n; ++i) {
+      const pe_state *col = st->ld->k[i]->state;
+      y[i] = col->sigc[(s * ns + j) * GD_CUBIC_N] * st->ld_force[i];
+    }
+    if (n == 1) {
+      m[0] = y[0] / x[0];
+    } else {
+      gd_bessel_tangents(n, x, y, m);
+    }
+    for (size_t t = 0; t < n; ++t) {
+      taun[(s * n + t) * ns + j] = m[t];
+    }
+  }
+  return GD_OK;
+}
+
 /* Builds the force-deflection columns: the tables at the grid torques (the same nodes as
- * this model: the nodes depend only on ε_α and the phase count), interleaved per segment. */
+ * this model: the nodes depend only on ε_α and the phase count), interleaved per segment,
+ * and the tangents at the deflection nodes, tabulated in p like everything else. */
 static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_params *params,
                           size_t n_phase, gd_error *err) {
   double grid[GD_PE_MAX_GRID];
@@ -389,16 +459,23 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_
   if (rc != GD_OK) {
     return rc;
   }
-  const size_t nn = st->n_node, ns = (size_t)st->n_slot;
+  const size_t nn = st->n_node, ns = (size_t)st->n_slot, nt = n;
   st->n_col = n;
   st->ld_force = malloc(n * sizeof *st->ld_force);
   st->ld_kc = malloc(nn * n * GD_CUBIC_N * sizeof *st->ld_kc);
   st->ld_sigc = malloc(nn * n * ns * GD_CUBIC_N * sizeof *st->ld_sigc);
-  if (st->ld_force == NULL || st->ld_kc == NULL || st->ld_sigc == NULL) {
+  st->ld_tc = malloc(nn * nt * GD_CUBIC_N * sizeof *st->ld_tc);
+  st->ld_tauc = malloc(nn * nt * ns * GD_CUBIC_N * sizeof *st->ld_tauc);
+  double *tn = malloc(nn * nt * sizeof *tn);
+  double *taun = malloc(nn * nt * ns * sizeof *taun);
+  if (st->ld_force == NULL || st->ld_kc == NULL || st->ld_sigc == NULL || st->ld_tc == NULL ||
+      st->ld_tauc == NULL || tn == NULL || taun == NULL) {
+    free(tn);
+    free(taun);
     return gd_error_set(err, GD_ENOMEM, "potential_energy: out of memory");
   }
   const double rb1 = gd_pair_get_geom(pair)->gear[GD_PINION].base_radius;
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; rc == GD_OK && i < n; ++i) {
     st->ld_force[i] = grid[i] / rb1;
     if (grid[i] == params->torque) {
       st->ld_home = i;
@@ -406,7 +483,8 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_
     const pe_state *col = st->ld->k[i]->state;
     if (col->n_node != nn || col->n_slot != st->n_slot ||
         memcmp(col->node_p, st->node_p, (nn + 1) * sizeof *st->node_p) != 0) {
-      return gd_error_set(err, GD_EINVAL, "load-dependent tables on different phase nodes");
+      rc = gd_error_set(err, GD_EINVAL, "load-dependent tables on different phase nodes");
+      break;
     }
     for (size_t s = 0; s < nn; ++s) {
       memcpy(st->ld_kc + (s * n + i) * GD_CUBIC_N, col->kc + s * GD_CUBIC_N,
@@ -415,7 +493,28 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_
              ns * GD_CUBIC_N * sizeof *st->ld_sigc);
     }
   }
-  return ld_check(st, grid, err);
+  if (rc == GD_OK) {
+    rc = ld_check(st, grid, err);
+  }
+  for (size_t s = 0; rc == GD_OK && s < nn; ++s) {
+    rc = ld_node_tangents(st, s, grid, tn, taun, err);
+  }
+  if (rc == GD_OK) {
+    /* in p like k and σ: same runs, the wrap (entry jump) ends at node 0, slot j at slot
+     * j + 1 there */
+    for (size_t t = 0; t < nt; ++t) {
+      gd_hermite_build(nn, st->node_p, 1.0, tn + t, nt, tn[t], st->lin,
+                       st->ld_tc + t * GD_CUBIC_N, nt * GD_CUBIC_N);
+      for (size_t j = 0; j < ns; ++j) {
+        const double y_end = j + 1 < ns ? taun[t * ns + j + 1] : 0.0;
+        gd_hermite_build(nn, st->node_p, 1.0, taun + t * ns + j, nt * ns, y_end, st->lin,
+                         st->ld_tauc + (t * ns + j) * GD_CUBIC_N, nt * ns * GD_CUBIC_N);
+      }
+    }
+  }
+  free(tn);
+  free(taun);
+  return rc;
 }
 
 static gd_status pe_create(gd_stiffness *s, const gd_pair *pair, const gd_stiffness_params *params,
@@ -442,28 +541,19 @@ static inline double ld_col(const double *kc, double d, double *kcol, size_t i) 
 }
 
 /* The bracket of deflection x among the points X_i = F_i / k_i of the grid at one phase:
- * returns i with X_{i−1} < x <= X_i (the last i above the grid) and *r, the position of x
- * in it: (x − X_{i−1}) / (X_i − X_{i−1}), with X_{−1} = 0 for i = 0. The walk starts at the
- * configured torque's column (the deflections stay near it) and needs no division until
- * the bracket is found (x <= X_i ⟺ x k_i <= F_i); then one:
- * r = (x k_{i−1} − F_{i−1}) k_i / (F_i k_{i−1} − F_{i−1} k_i). */
+ * returns i with X_{i−1} < x <= X_i (X_{−1} = 0), or n above the last point. The walk
+ * starts at the configured torque's column (the deflections stay near it) and needs no
+ * division (x <= X_i ⟺ x k_i <= F_i). */
 static inline size_t ld_bracket(const pe_state *st, const double *kc, double d, double x,
-                                double *kcol, double *r) {
+                                double *kcol) {
   const size_t n = st->n_col;
   const double *f = st->ld_force;
   size_t i = st->ld_home;
-  while (i + 1 < n && x * ld_col(kc, d, kcol, i) > f[i]) {
+  while (i < n && x * ld_col(kc, d, kcol, i) > f[i]) {
     ++i;
   }
   while (i > 0 && x * ld_col(kc, d, kcol, i - 1) <= f[i - 1]) {
     --i;
-  }
-  const double k_i = ld_col(kc, d, kcol, i);
-  if (i == 0) {
-    *r = x * k_i / f[0]; /* through the origin */
-  } else {
-    const double k_lo = ld_col(kc, d, kcol, i - 1);
-    *r = (x * k_lo - f[i - 1]) * k_i / (f[i] * k_lo - f[i - 1] * k_i);
   }
   return i;
 }
@@ -475,17 +565,55 @@ static inline void ld_cols_reset(double *kcol, size_t n) {
   }
 }
 
-/* F(p, x): piecewise linear in x through (X_i, F_i), through the origin below the first
- * point, the last segment extended above the last. */
+/* Cubic Hermite in x on [x0, x1] with end values y0, y1 and end tangents m0, m1. */
+static inline double ld_hermite(double x, double x0, double x1, double y0, double y1, double m0,
+                                double m1) {
+  const double h = x1 - x0, t = (x - x0) / h, dy = y1 - y0;
+  const double a = h * m0, b = h * m1;
+  return y0 + t * (a + t * ((3.0 * dy - 2.0 * a - b) + t * (a + b - 2.0 * dy)));
+}
+
+/* The relation through (X_i, Y_i) with tangents M_i there: the secant line through the
+ * origin below X_0, cubic Hermite on every bracket above (C1), the straight line of the
+ * last tangent above X_{n−1}. Y_i and M_i are given as cubics in p (offset d):
+ * Y_i = F_i · yc_i (yc NULL: Y_i = F_i) with stride y_stride between columns, M_i from mc
+ * with stride m_stride. */
+static inline double ld_relation(const pe_state *st, const double *kcol, size_t i, double x,
+                                 double d, const double *yc, size_t y_stride, const double *mc,
+                                 size_t m_stride) {
+  const size_t n = st->n_col;
+  const double *f = st->ld_force;
+  if (i == n) {
+    const double x_last = f[n - 1] / kcol[n - 1];
+    const double y_last =
+        yc != NULL ? f[n - 1] * gd_cubic_eval(yc + (n - 1) * y_stride, d) : f[n - 1];
+    return y_last + gd_cubic_eval(mc + (n - 1) * m_stride, d) * (x - x_last);
+  }
+  if (i == 0) { /* Y_0 x / X_0 = (Y_0 / F_0) k_0 x */
+    return (yc != NULL ? gd_cubic_eval(yc, d) : 1.0) * kcol[0] * x;
+  }
+  const double x1 = f[i] / kcol[i], x0 = f[i - 1] / kcol[i - 1];
+  const double y1 = yc != NULL ? f[i] * gd_cubic_eval(yc + i * y_stride, d) : f[i];
+  const double y0 = yc != NULL ? f[i - 1] * gd_cubic_eval(yc + (i - 1) * y_stride, d) : f[i - 1];
+  return ld_hermite(x, x0, x1, y0, y1, gd_cubic_eval(mc + (i - 1) * m_stride, d),
+                    gd_cubic_eval(mc + i * m_stride, d));
+}
+
+/* F(p, x): the mesh relation through (0, 0) and (X_i, F_i). */
 static double pe_load_force(const void *state, double p, double x) {
   const pe_state *st = state;
+  const size_t n = st->n_col;
   const size_t s = pe_segment(st, p);
-  double kcol[GD_PE_MAX_GRID], r;
-  ld_cols_reset(kcol, st->n_col);
-  const size_t i =
-      ld_bracket(st, st->ld_kc + s * st->n_col * GD_CUBIC_N, p - st->node_p[s], x, kcol, &r);
-  const double f_lo = i > 0 ? st->ld_force[i - 1] : 0.0;
-  return f_lo + (st->ld_force[i] - f_lo) * r;
+  const double d = p - st->node_p[s];
+  const double *kc = st->ld_kc + s * n * GD_CUBIC_N;
+  double kcol[GD_PE_MAX_GRID];
+  ld_cols_reset(kcol, n);
+  const size_t i = ld_bracket(st, kc, d, x, kcol);
+  ld_col(kc, d, kcol, i < n ? i : n - 1);
+  if (i > 0) {
+    ld_col(kc, d, kcol, i - 1);
+  }
+  return ld_relation(st, kcol, i, x, d, NULL, 0, st->ld_tc + s * n * GD_CUBIC_N, GD_CUBIC_N);
 }
 
 static int pe_pairs(const void *state, double phase) {
@@ -552,7 +680,8 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
   const size_t nc = st->n_col;
   const double *kc = st->ld_kc + s * nc * GD_CUBIC_N;
   const double *sig = st->ld_sigc + s * nc * ns * GD_CUBIC_N;
-  double kcol[GD_PE_MAX_GRID], r;
+  const double *tau = st->ld_tauc + s * nc * ns * GD_CUBIC_N;
+  double kcol[GD_PE_MAX_GRID];
   ld_cols_reset(kcol, nc);
   for (int j = 0; j < n; ++j) {
     if (!(u[j] > 0.0) || !(kappa[j] > 0.0)) {
@@ -560,12 +689,13 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
       continue;
     }
     const size_t slot = (size_t)(slot0 + j);
-    const size_t i = ld_bracket(st, kc, d, u[j], kcol, &r);
-    const double f_i = gd_cubic_eval(sig + (i * ns + slot) * GD_CUBIC_N, d) * st->ld_force[i];
-    const double f_lo =
-        i > 0 ? gd_cubic_eval(sig + ((i - 1) * ns + slot) * GD_CUBIC_N, d) * st->ld_force[i - 1]
-              : 0.0;
-    force[j] = f_lo + (f_i - f_lo) * r;
+    const size_t i = ld_bracket(st, kc, d, u[j], kcol);
+    ld_col(kc, d, kcol, i < nc ? i : nc - 1);
+    if (i > 0) {
+      ld_col(kc, d, kcol, i - 1);
+    }
+    force[j] = ld_relation(st, kcol, i, u[j], d, sig + slot * GD_CUBIC_N, ns * GD_CUBIC_N,
+                           tau + slot * GD_CUBIC_N, ns * GD_CUBIC_N);
   }
 }
 

@@ -6,7 +6,8 @@
  * 1. The force law F(p, x) passes through the static points (F_i / k(p, T_i), F_i) of every
  *    grid torque T_i (F_i = T_i / r_b1), with k(p, T_i) computed independently by a
  *    single-torque potential_energy model (same phases: 1e-12 relative); it is strictly
- *    increasing in x; below the first point it is k(p, T_0) x.
+ *    increasing in x; below the first point it is k(p, T_0) x; above it C1 (cubic Hermite
+ *    in x with three-point tangents: equal one-sided slopes at every grid point).
  * 2. At the configured torque the load-dependent model reproduces the load-independent one:
  *    the same static state vector and the same static equilibrium x = F_s / k(p) at every
  *    phase (1e-12: the configured torque is a grid point); low-speed K_v (≈ 1, Özgüven &
@@ -20,8 +21,10 @@
  * 4. A sweep around the main resonance runs with the load-dependent law; the up/down
  *    behaviour keeps its jump and hysteresis (Temis et al. 2015, Fig. 4) and its peak K_v
  *    moves by less than 40 % from the load-independent one (the secant stiffness changes by
- *    a few per cent over the force range of the resonance; the hardening widens the
- *    down-sweep branch, measured +20 %; a change of the order of 1 would be a bug).
+ *    a few per cent over the force range of the resonance; where the upper branch of the
+ *    down sweep ends is sensitive to the law's shape: measured +20 % with the former
+ *    piecewise-linear relation, −4 % with the C1 one; a change of the order of 1 would be a
+ *    bug).
  * 5. Per-pair form (contact.model per_pair): the pairs' own force-deflection relations add
  *    up to F(p, x) (1e-9), and a sweep through the main resonance reduces to the lumped
  *    load-dependent model (K_v within 5e-4; the issue asks 0.5 %).
@@ -91,6 +94,18 @@ static void test_force_law(void **state) {
     }
     const double x0 = 0.5 * grid[0] / rb1 / gd_stiffness_eval(col[0], p);
     assert_rel(gd_stiffness_load_force(s, p, x0), gd_stiffness_eval(col[0], p) * x0, 1e-12);
+    /* C1 above the first point: at every grid point X_i (i >= 1) the one-sided difference
+     * quotients over h = 1e-6 X_i agree to 1e-4 (they differ by ~h F''/F' ~ 1e-6 for a
+     * smooth law; a kink of the piecewise-linear relation would show the jump of its
+     * slopes, a few per cent), and the slope is positive */
+    for (size_t i = 1; i < N_GRID; ++i) {
+      const double xi = grid[i] / rb1 / gd_stiffness_eval(col[i], p), h = 1e-6 * xi;
+      const double fi = gd_stiffness_load_force(s, p, xi);
+      const double left = (fi - gd_stiffness_load_force(s, p, xi - h)) / h;
+      const double right = (gd_stiffness_load_force(s, p, xi + h) - fi) / h;
+      assert_true(left > 0.0);
+      assert_rel(right, left, 1e-4);
+    }
   }
   /* the model's own k(p), mean and breakpoints are those at the configured torque */
   assert_rel(gd_stiffness_mean(s), gd_stiffness_mean(col[2]), 1e-15);
