@@ -127,10 +127,11 @@ int gd_friction_pair(const gd_friction *f, double phase, double pinion_speed, do
                      int j, gd_contact_kin *out, double *mu);
 
 /** Prepares the evaluation at one pinion speed (rad/s): a law that is costly to evaluate
- *  (xu_kahraman) is tabulated over the path of contact and the Hertzian pressure of pair
- *  loads up to max_pair_load (N); gd_friction_eval at this speed then interpolates (falling
- *  back to the exact law above that load). Optional: without it (or at another speed)
- *  gd_friction_eval evaluates the law exactly. Not thread-safe on one handle. */
+ *  (xu_kahraman) is tabulated over the path of contact and the square root of the pair
+ *  load (Ph ∝ √F_j) up to max_pair_load (N); gd_friction_eval at this speed then
+ *  interpolates (falling back to the exact law above that load). Optional: without it (or
+ *  at another speed) gd_friction_eval evaluates the law exactly. Not thread-safe on one
+ *  handle. */
 gd_status gd_friction_set_speed(gd_friction *f, double pinion_speed, double max_pair_load);
 
 /** Phases in [0, 1), sorted, where friction is non-smooth: the pitch point (sign change of

@@ -92,7 +92,6 @@ gd_status gd_friction_create(const gd_pair *pair, const gd_stiffness *stiffness,
   f->stiffness = stiffness;
   f->path = path;
   f->max_pairs = (int)ceil(path.contact_ratio);
-  f->pressure_line = path.pressure_coeff * path.line_length;
   /* Non-smooth phases: entry of a pair (0), exit of the oldest (frac ε), pitch point. */
   double bp[3] = {0.0, path.contact_ratio - floor(path.contact_ratio), path.pitch_phase};
   qsort(bp, 3, sizeof bp[0], cmp_double);
@@ -158,24 +157,20 @@ gd_status gd_friction_set_speed(gd_friction *f, double pinion_speed, double max_
   const gd_contact_path *path = &f->path;
   f->tab_ds[0] = (path->s_pitch - path->s_start) / (double)GD_FRICTION_TAB_S;
   f->tab_ds[1] = (path->s_end - path->s_pitch) / (double)GD_FRICTION_TAB_S;
-  /* largest pressure: the whole load on the smallest effective radius of the path (R is
-   * concave in s, so its minimum is at an end) */
-  gd_contact_kin a, b;
-  gd_contact_kinematics(path, path->s_start, pinion_speed, max_pair_load, &a);
-  gd_contact_kinematics(path, path->s_end, pinion_speed, max_pair_load, &b);
-  f->tab_ph_max = fmax(a.pressure, b.pressure);
-  f->tab_dp = f->tab_ph_max / (double)GD_FRICTION_TAB_P;
+  f->tab_q_max = sqrt(max_pair_load);
+  f->tab_dq = f->tab_q_max / (double)GD_FRICTION_TAB_Q;
   f->tab_inv_ds[0] = 1.0 / f->tab_ds[0];
   f->tab_inv_ds[1] = 1.0 / f->tab_ds[1];
-  f->tab_inv_dp = 1.0 / f->tab_dp;
+  f->tab_inv_dq = 1.0 / f->tab_dq;
   for (int i = 0; i <= 2 * GD_FRICTION_TAB_S; ++i) {
     const double s = i <= GD_FRICTION_TAB_S
                          ? path->s_start + (double)i * f->tab_ds[0]
                          : path->s_pitch + (double)(i - GD_FRICTION_TAB_S) * f->tab_ds[1];
     gd_contact_kin c;
     gd_contact_kinematics(path, i == GD_FRICTION_TAB_S ? path->s_pitch : s, pinion_speed, 0.0, &c);
-    for (int k = 0; k <= GD_FRICTION_TAB_P; ++k) {
-      c.pressure = (double)k * f->tab_dp;
+    const double ph_per_q = sqrt(path->pressure_coeff / c.eff_radius); /* Ph = q · this */
+    for (int k = 0; k <= GD_FRICTION_TAB_Q; ++k) {
+      c.pressure = (double)k * f->tab_dq * ph_per_q;
       f->tab[i][k] = f->type->coefficient(&f->law, &c);
     }
   }
@@ -183,10 +178,10 @@ gd_status gd_friction_set_speed(gd_friction *f, double pinion_speed, double max_
   return GD_OK;
 }
 
-/* µ from the table at position s (m from T1) and pressure ph (Pa, <= tab_ph_max): bilinear.
+/* µ from the table at position s (m from T1) and q = √(pair load) (<= tab_q_max): bilinear.
  * Inline and without libm calls (fmin/fmax are calls without -ffinite-math-only): this runs
  * for every pair at every right-hand side. */
-static inline double table_mu(const gd_friction *f, double s, double ph) {
+static inline double table_mu(const gd_friction *f, double s, double q) {
   const gd_contact_path *path = &f->path;
   double x;
   int lo, hi;
@@ -205,10 +200,10 @@ static inline double table_mu(const gd_friction *f, double s, double ph) {
     i = hi - 1;
   }
   const double u = x - (double)i;
-  const double y = ph * f->tab_inv_dp;
+  const double y = q * f->tab_inv_dq;
   int k = (int)y;
-  if (k >= GD_FRICTION_TAB_P) {
-    k = GD_FRICTION_TAB_P - 1;
+  if (k >= GD_FRICTION_TAB_Q) {
+    k = GD_FRICTION_TAB_Q - 1;
   }
   const double v = y - (double)k;
   const double *r0 = f->tab[i], *r1 = f->tab[i + 1];
@@ -219,10 +214,11 @@ static inline double table_mu(const gd_friction *f, double s, double ph) {
 /* µ for a contact: bilinear in the table when it serves (same speed, pressure in range),
  * else the law itself. */
 static double friction_mu(const gd_friction *f, double pinion_speed, const gd_contact_kin *c) {
-  if (f->tab_speed != pinion_speed || !(c->pressure <= f->tab_ph_max)) {
+  const double q = sqrt(c->load);
+  if (f->tab_speed != pinion_speed || !(q <= f->tab_q_max)) {
     return f->type->coefficient(&f->law, c);
   }
-  return table_mu(f, c->position, c->pressure);
+  return table_mu(f, c->position, q);
 }
 
 /* Adds the friction of pair j (age w + j) carrying `load` N to out. */
@@ -232,15 +228,14 @@ static inline void add_pair(const gd_friction *f, double w, int j, double pinion
   const double s = path->s_start + (w + (double)j) * path->base_pitch;
   double mu, rho1, rho2, sliding;
   if (f->tab_speed == pinion_speed && load > 0.0) {
-    /* the tabulated law: only the radii, the sliding velocity and Ph, computed as
-     * gd_contact_kinematics does (same roundings) */
+    /* the tabulated law: only the radii and the sliding velocity (computed as
+     * gd_contact_kinematics does, same roundings) and √F_j */
     rho1 = s;
     rho2 = path->line_length - s;
     sliding = pinion_speed * rho1 - pinion_speed * path->speed_ratio * rho2;
-    /* Ph = √(F_j E* / (π b R)) with 1/R = (ρ1 + ρ2)/(ρ1 ρ2) = |T1T2|/(ρ1 ρ2): one division */
-    const double ph = sqrt(load * f->pressure_line / (rho1 * rho2));
-    if (ph <= f->tab_ph_max) {
-      mu = table_mu(f, s, ph);
+    const double q = sqrt(load);
+    if (q <= f->tab_q_max) {
+      mu = table_mu(f, s, q);
     } else {
       gd_contact_kin c;
       gd_contact_kinematics(path, s, pinion_speed, load, &c);

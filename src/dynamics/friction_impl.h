@@ -42,15 +42,19 @@ double gd_friction_xk_eval(const gd_friction_law *law, double slide_roll, double
 /** Fills the Xu–Kahraman constants from ν0 (Pa·s) and S (m). */
 void gd_friction_xk_prepare(double viscosity, double roughness, gd_friction_law *law);
 
-/* Table of µ(s, Ph) at one speed (gd_friction_set_speed): nodes at the pitch point and
- * uniformly on both sides of it (µ has a kink there), uniform in Ph from 0 to ph_max;
- * bilinear interpolation. 128 nodes per side (~80 µm for the Table-1 pair) and 64 in Ph keep
- * the interpolation error of the Xu–Kahraman moments below 1e-3 of their largest value and
- * of the power below 1e-4 (tests/unit/test_friction.c: 6e-4 and 7e-5); the table costs
- * 257 × 65 evaluations per speed point, about a millisecond, and makes the xu_kahraman
- * right-hand side ~2.5× cheaper than evaluating the law. */
+/* Table of µ(s, q) at one speed (gd_friction_set_speed), q = √F_j the square root of the
+ * pair load: nodes at the pitch point and uniformly on both sides of it (µ has a kink
+ * there), uniform in q from 0 to √(max pair load); bilinear interpolation. At a position s
+ * the Hertzian pressure is Ph = q √(E* / (π b R(s))), proportional to q, so a uniform q grid
+ * is a uniform Ph grid of that row, and the right-hand side needs one square root per pair
+ * and no division (with Ph as the column variable it needed R(s), a division, before the
+ * square root). 128 nodes per side (~80 µm for the Table-1 pair) and 64 in q keep the
+ * interpolation error of the Xu–Kahraman moments below 1e-3 of their largest value and of
+ * the power below 1e-4 (tests/unit/test_friction.c); the table costs 257 × 65 evaluations
+ * per speed point, about a millisecond, and makes the xu_kahraman right-hand side several
+ * times cheaper than evaluating the law. */
 #define GD_FRICTION_TAB_S 128
-#define GD_FRICTION_TAB_P 64
+#define GD_FRICTION_TAB_Q 64
 
 struct gd_friction {
   const gd_friction_type *type;
@@ -59,17 +63,16 @@ struct gd_friction {
   const gd_stiffness *stiffness; /**< borrowed: per-pair load shares */
   gd_contact_path path;
   int max_pairs; /**< ceil(ε_α): most pairs in contact */
-  double pressure_line; /**< pressure_coeff · |T1T2|: Ph² = F_j · this / (ρ1 ρ2), Pa·m²/N */
   double breakpoints[3];
   size_t n_breakpoints;
   /* µ table at tab_speed (valid if tab_speed > 0) */
   double tab_speed;     /**< rad/s */
-  double tab_ph_max;    /**< Pa */
+  double tab_q_max;     /**< √N: √ of the largest pair load in the table */
   double tab_ds[2];     /**< node spacing before / after the pitch point, m */
   double tab_inv_ds[2]; /**< 1 / tab_ds, 1/m */
-  double tab_dp;        /**< Pa */
-  double tab_inv_dp;    /**< 1/Pa */
-  double tab[2 * GD_FRICTION_TAB_S + 1][GD_FRICTION_TAB_P + 1];
+  double tab_dq;        /**< √N */
+  double tab_inv_dq;    /**< 1/√N */
+  double tab[2 * GD_FRICTION_TAB_S + 1][GD_FRICTION_TAB_Q + 1];
 };
 
 #endif /* GD_FRICTION_IMPL_H */
