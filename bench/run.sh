@@ -4,10 +4,15 @@
 #      tolerance: K_v point by point (must agree within 1 %), speed ratio, steps per mesh
 #      cycle, ns per right-hand-side evaluation;
 #  (b) wall time of `geardyn demo` (the full study) against the 10 s target;
-#  (c) peak RSS of geardyn for two cycle counts (memory must not grow with cycles).
+#  (c) peak RSS of geardyn for two cycle counts (memory must not grow with cycles);
+#  (d) `geardyn demo` with the tooth-mechanics stiffness and Xu–Kahraman friction (lumped,
+#      lumped load-dependent, per-pair load-dependent) against the iso6336 lumped demo:
+#      wall and CPU time ratios against the issue's target of 3x.
 # Exit status: 0 ok, 1 K_v disagreement > 1 %, 2 a run failed.
 # Sizes can be changed with BENCH_POINTS, BENCH_SETTLE, BENCH_RECORD, BENCH_FROM_RPM,
-# BENCH_TO_RPM, BENCH_RAMP; BENCH_KEEP=DIR keeps the outputs there.
+# BENCH_TO_RPM, BENCH_RAMP; BENCH_KEEP=DIR keeps the outputs there; BENCH_PARTS selects
+# the parts (default abcd, e.g. BENCH_PARTS=d); BENCH_D_REPEAT runs (d) that many times and
+# keeps each configuration's fastest run (default 1).
 # SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 
@@ -23,6 +28,9 @@ SETTLE=${BENCH_SETTLE:-100}
 RECORD=${BENCH_RECORD:-20}
 RAMP=${BENCH_RAMP:-0.1}   # mesh_stiffness.ramp_fraction (geardyn's default; 0 = ISO square wave)
 DEMO_TARGET_S=10      # issue target for `geardyn demo` on a 2-core machine
+PE_TARGET_RATIO=3     # issue 3: potential_energy + friction demo within 3x of iso6336 lumped
+PARTS=${BENCH_PARTS:-abcd}
+D_REPEAT=${BENCH_D_REPEAT:-1}
 # (c): a short and a long run of the same two speeds; only the number of cycles changes
 MEM_CYCLES_SHORT=${BENCH_MEM_SHORT:-100}
 MEM_CYCLES_LONG=${BENCH_MEM_LONG:-5000}
@@ -31,7 +39,8 @@ if [ ! -x "$GD" ]; then
   echo "bench: $GD not found or not executable (build first: make build)" >&2
   exit 2
 fi
-if ! "$PY" -c 'import scipy, numpy' 2>/dev/null; then
+has_part() { case "$PARTS" in *"$1"*) return 0 ;; *) return 1 ;; esac; }
+if has_part a && ! "$PY" -c 'import scipy, numpy' 2>/dev/null; then
   echo "bench: $PY cannot import scipy/numpy (apt-get install python3-scipy)" >&2
   exit 2
 fi
@@ -49,6 +58,8 @@ SWEEP_SET=(--set sweep.from_rpm="$FROM" --set sweep.to_rpm="$TO" --set sweep.poi
            --set mesh_stiffness.ramp_fraction="$RAMP")
 
 echo "== geardyn benchmark: $("$GD" --version 2>/dev/null || echo geardyn), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+KV_STATUS=0
+if has_part a; then
 echo "== (a) sweep ${FROM}..${TO} rpm, $POINTS points up and down, settle $SETTLE + record $RECORD cycles, ramp_fraction $RAMP"
 t0=$(now)
 if ! "$GD" sweep "$CASE" "${SWEEP_SET[@]}" --out "$TMP/gd" --quiet > "$TMP/gd.stdout"; then
@@ -66,8 +77,10 @@ set +e
 KV_STATUS=$?
 set -e
 if [ "$KV_STATUS" -ge 2 ]; then exit 2; fi
-
 echo
+fi
+
+if has_part b; then
 echo "== (b) geardyn demo (2 variants x 200 speeds x 2 directions x 300 cycles)"
 t0=$(now)
 if ! "$GD" demo --out "$TMP/demo" --quiet > "$TMP/demo.stdout"; then
@@ -77,8 +90,10 @@ t1=$(now)
 T_DEMO=$(elapsed "$t0" "$t1")
 awk -v t="$T_DEMO" -v g="$DEMO_TARGET_S" \
   'BEGIN { printf "demo wall time: %.2f s   (target < %d s: %s)\n", t, g, (t < g) ? "met" : "NOT met" }'
-
 echo
+fi
+
+if has_part c; then
 echo "== (c) peak memory vs number of cycles (2 speeds up and down, /usr/bin/time -v)"
 rss() {  # $1 = cycles (settle and record each) -> max RSS in kB
   local c=$1
@@ -95,10 +110,64 @@ printf "%-40s %7s kB\n" "$MEM_CYCLES_LONG + $MEM_CYCLES_LONG" "$R2"
 awk -v a="$R1" -v b="$R2" -v c1="$MEM_CYCLES_SHORT" -v c2="$MEM_CYCLES_LONG" 'BEGIN {
   d = b - a; printf "growth: %+d kB for %d more cycles per point (%.1f bytes/cycle): %s\n",
   d, 2 * (c2 - c1), d * 1024.0 / (2 * (c2 - c1)), (d < 1024) ? "independent of cycles" : "GROWS" }'
-
 echo
+fi
+
+if has_part d; then
+echo "== (d) geardyn demo with potential_energy stiffness + xu_kahraman friction vs iso6336 lumped"
+echo "   (fastest of $D_REPEAT run(s) each; wall = elapsed, cpu = user + sys of both threads)"
+# label | --set overrides (one word each)
+D_NAMES=("iso6336, lumped (reference)" "potential_energy + xu_kahraman, lumped"
+         "potential_energy + xu_kahraman, lumped, load_dependent"
+         "potential_energy + xu_kahraman, per_pair, load_dependent")
+D_SETS=(""
+        "mesh_stiffness.model=potential_energy friction.model=xu_kahraman"
+        "mesh_stiffness.model=potential_energy friction.model=xu_kahraman mesh_stiffness.load_dependent=true"
+        "mesh_stiffness.model=potential_energy friction.model=xu_kahraman mesh_stiffness.load_dependent=true contact.model=per_pair")
+declare -a D_WALL D_CPU
+for ((r = 0; r < D_REPEAT; ++r)); do
+  for i in "${!D_SETS[@]}"; do
+    args=()
+    for kv in ${D_SETS[$i]}; do args+=(--set "$kv"); done
+    if ! /usr/bin/time -f "%e %U %S" -o "$TMP/d$i.time" "$GD" demo "${args[@]}" \
+         --out "$TMP/pe$i" --quiet > "$TMP/d$i.stdout"; then
+      echo "bench: geardyn demo failed: ${D_NAMES[$i]}" >&2; exit 2
+    fi
+    read -r w u sy < "$TMP/d$i.time"
+    c=$(awk -v u="$u" -v s="$sy" 'BEGIN { printf "%.2f", u + s }')
+    if [ -z "${D_WALL[$i]:-}" ] || awk -v a="$w" -v b="${D_WALL[$i]}" 'BEGIN { exit !(a < b) }'; then
+      D_WALL[$i]=$w
+    fi
+    if [ -z "${D_CPU[$i]:-}" ] || awk -v a="$c" -v b="${D_CPU[$i]}" 'BEGIN { exit !(a < b) }'; then
+      D_CPU[$i]=$c
+    fi
+  done
+done
+printf "%-56s %8s %6s %8s %6s  %s\n" "configuration" "wall s" "ratio" "cpu s" "ratio" "steps/cycle (std, hcr)"
+for i in "${!D_SETS[@]}"; do
+  steps=$("$PY" -c 'import json, sys
+d = sys.argv[1]
+out = []
+for v in ("standard", "hcr"):
+    s = json.load(open(d + "/" + v + "/summary.json"))
+    n = s["points"] * len(s["inputs"]["sweep"]["directions"]) * (s["inputs"]["sweep"]["settle_cycles"] + s["derived"]["recorded_cycles"])
+    out.append("%.1f" % (s["steps"] / n))
+print(", ".join(out))' "$TMP/pe$i" 2>/dev/null || echo "?")
+  awk -v n="${D_NAMES[$i]}" -v w="${D_WALL[$i]}" -v w0="${D_WALL[0]}" -v c="${D_CPU[$i]}" \
+      -v c0="${D_CPU[0]}" -v st="$steps" \
+      'BEGIN { printf "%-56s %8.2f %5.2fx %8.2f %5.2fx  %s\n", n, w, w / w0, c, c / c0, st }'
+done
+for i in 1 2 3; do
+  awk -v n="${D_NAMES[$i]}" -v w="${D_WALL[$i]}" -v w0="${D_WALL[0]}" -v c="${D_CPU[$i]}" \
+      -v c0="${D_CPU[0]}" -v g="$PE_TARGET_RATIO" \
+      'BEGIN { printf "%s: wall %.2fx, cpu %.2fx of iso6336 lumped (target <= %dx: %s)\n", n,
+               w / w0, c / c0, g, (w / w0 <= g) ? "met" : "NOT met" }'
+done
+echo
+fi
+
 if [ "$KV_STATUS" -ne 0 ]; then
   echo "bench: FAILED — K_v of geardyn and SciPy differ by more than 1 % (table above)"
   exit 1
 fi
-echo "bench: K_v agrees within 1 %"
+if has_part a; then echo "bench: K_v agrees within 1 %"; fi

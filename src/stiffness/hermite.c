@@ -17,8 +17,8 @@
  * exact between the nodes too (Σ_j κ(p + j) = k(p) for every p), which the per-pair dynamic
  * model needs to reduce to the lumped one. Monotone rules are nonlinear in the values (the
  * sum would hold only at the nodes); k is smooth between its jumps, so overshoot is not an
- * issue. Accuracy O(h³) (h = 1/256 of a mesh cycle: below 1e-7 relative for the Table-1 pair,
- * tests/unit/test_stiffness_pe.c). No Debian library offers this for a list of runs split by
+ * issue. Accuracy O(h³) (h = 1/256 of a mesh cycle: 1e-9 relative midway between the nodes
+ * for the Table-1 pair, against 1e-5 of the linear table; tests/unit/test_stiffness_pe.c). No Debian library offers this for a list of runs split by
  * jump segments with the coefficients exposed for an inline evaluation in the ODE
  * right-hand side (GSL's cspline is global, its Akima and Steffen rules are nonlinear).
  * SPDX-License-Identifier: GPL-3.0-or-later */

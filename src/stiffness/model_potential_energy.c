@@ -8,8 +8,9 @@
  * F = k x; see docs/stiffness.md) is interpolated between these nodes by C1 piecewise cubic
  * Hermite segments with Bessel tangents (hermite.c: a piecewise-linear table has a kink at
  * every node that costs the integrator rejected and shortened steps). A jump of k is
- * represented by two table points GD_PE_JUMP_WIDTH apart joined by a straight segment; both
- * are solver breakpoints, and the smooth runs are not joined across it. Between them k is
+ * represented by two table points GD_PE_JUMP_WIDTH apart joined by a straight segment (the
+ * jump is the solver breakpoint; callers stay 1e-9 inside a segment, so they see one side or
+ * the other, never the ramp), and the smooth runs are not joined across it. Between them k is
  * C1, so the table points are not breakpoints. Every function of the model is stored per
  * segment as cubic coefficients: one O(1) segment lookup (uniform buckets) serves k, the
  * pairs and every grid torque, with no search or allocation per evaluation.
@@ -36,6 +37,7 @@
  * gd_kz_tables: the same tables at several torques, linearly interpolated in torque.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -46,19 +48,24 @@
  *  changes; with the cubic Hermite interpolation 256 points resolve it to < 1e-7
  *  relative, tests/unit/test_stiffness_pe.c). */
 #define GD_PE_PHASES 256
-/** Width of the step that represents a jump of k, in mesh cycles (~1e-9 of a tooth pass:
- *  far below any integrator step, far above rounding of phases near 1). */
-#define GD_PE_JUMP_WIDTH 1e-9
+/** Width of the ramp that represents a jump of k, left of the jump, in mesh cycles: a
+ *  quarter of the 1e-9 by which the dynamic model (GD_PHASE_WINDOW_GUARD, model.c) and the
+ *  root-stress tracker stay inside a segment between breakpoints, so they never evaluate the
+ *  ramp and the jump alone is a breakpoint (the ramp's left end as a second breakpoint cost a
+ *  solver step of 1e-9 cycles per jump); far above the rounding of phases near 1 and of
+ *  unwrapped phases up to ~1e5 cycles. */
+#define GD_PE_JUMP_WIDTH 2.5e-10
 /** Contact ratios within this distance of an integer: entry and exit coincide (one jump). */
 #define GD_PE_INTEGER_EPS_TOL 1e-12
-/** At most two jumps (entry, exit), each two breakpoints. */
-#define GD_PE_MAX_BREAKPOINTS 4
+/** At most two jumps (entry, exit), each one breakpoint. */
+#define GD_PE_MAX_BREAKPOINTS 2
 
 /** Default torque grid of the load-dependent force law, multiples of the configured
  *  torque: 0.2…4 × T spans the paper's 100…2000 N·m around its 500 N·m (Table 1). */
 static const double gd_pe_default_grid[] = {0.2, 0.5, 1.0, 2.0, 4.0};
 #define GD_PE_DEFAULT_GRID_N (sizeof gd_pe_default_grid / sizeof gd_pe_default_grid[0])
-/** Largest torque grid of the load-dependent law (the configured torque may be added). */
+/** Largest torque grid of the load-dependent law (the configured torque may be added; at
+ *  most 64: the evaluation marks the columns in a 64-bit mask). */
 #define GD_PE_MAX_GRID 64
 
 struct gd_kz_tables {
@@ -227,7 +234,6 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
     ph[np++] = jumps[j];
     ph[np++] = left[j];
     st->breakpoints[nb++] = jumps[j];
-    st->breakpoints[nb++] = left[j];
   }
   qsort(ph, np, sizeof *ph, cmp_double);
   qsort(st->breakpoints, nb, sizeof st->breakpoints[0], cmp_double);
@@ -531,46 +537,61 @@ static gd_status pe_create(gd_stiffness *s, const gd_pair *pair, const gd_stiffn
   return rc;
 }
 
-/* Column k_i = k(p, T_i) of the grid at one phase (cubics kc at offset d), evaluated once
- * and kept in kcol (NaN = not yet): the pairs of one flank share them. */
-static inline double ld_col(const double *kc, double d, double *kcol, size_t i) {
-  if (isnan(kcol[i])) {
-    kcol[i] = gd_cubic_eval(kc + i * GD_CUBIC_N, d);
+/* The grid at one phase, evaluated lazily and kept for all pairs of a flank (they share the
+ * phase): k_i = k(p, T_i) from the cubics kc at offset d, X_i = F_i / k_i and
+ * 1 / (X_i − X_{i−1}); bit i of the masks: known. */
+typedef struct {
+  const double *kc;
+  double d;
+  uint64_t have_k, have_x, have_h;
+  double k[GD_PE_MAX_GRID], x[GD_PE_MAX_GRID], inv_h[GD_PE_MAX_GRID];
+} ld_cols;
+
+static inline void ld_cols_init(ld_cols *c, const double *kc, double d) {
+  c->kc = kc;
+  c->d = d;
+  c->have_k = c->have_x = c->have_h = 0;
+}
+static inline double ld_k(ld_cols *c, size_t i) {
+  const uint64_t bit = (uint64_t)1 << i;
+  if (!(c->have_k & bit)) {
+    c->k[i] = gd_cubic_eval(c->kc + i * GD_CUBIC_N, c->d);
+    c->have_k |= bit;
   }
-  return kcol[i];
+  return c->k[i];
+}
+static inline double ld_x(const pe_state *st, ld_cols *c, size_t i) {
+  const uint64_t bit = (uint64_t)1 << i;
+  if (!(c->have_x & bit)) {
+    c->x[i] = st->ld_force[i] / ld_k(c, i);
+    c->have_x |= bit;
+  }
+  return c->x[i];
+}
+static inline double ld_inv_h(const pe_state *st, ld_cols *c, size_t i) { /* i >= 1 */
+  const uint64_t bit = (uint64_t)1 << i;
+  if (!(c->have_h & bit)) {
+    c->inv_h[i] = 1.0 / (ld_x(st, c, i) - ld_x(st, c, i - 1));
+    c->have_h |= bit;
+  }
+  return c->inv_h[i];
 }
 
 /* The bracket of deflection x among the points X_i = F_i / k_i of the grid at one phase:
  * returns i with X_{i−1} < x <= X_i (X_{−1} = 0), or n above the last point. The walk
  * starts at the configured torque's column (the deflections stay near it) and needs no
  * division (x <= X_i ⟺ x k_i <= F_i). */
-static inline size_t ld_bracket(const pe_state *st, const double *kc, double d, double x,
-                                double *kcol) {
+static inline size_t ld_bracket(const pe_state *st, ld_cols *c, double x) {
   const size_t n = st->n_col;
   const double *f = st->ld_force;
   size_t i = st->ld_home;
-  while (i < n && x * ld_col(kc, d, kcol, i) > f[i]) {
+  while (i < n && x * ld_k(c, i) > f[i]) {
     ++i;
   }
-  while (i > 0 && x * ld_col(kc, d, kcol, i - 1) <= f[i - 1]) {
+  while (i > 0 && x * ld_k(c, i - 1) <= f[i - 1]) {
     --i;
   }
   return i;
-}
-
-/* Marks the n columns of kcol as not yet evaluated. */
-static inline void ld_cols_reset(double *kcol, size_t n) {
-  for (size_t i = 0; i < n; ++i) {
-    kcol[i] = NAN;
-  }
-}
-
-/* Cubic Hermite in x on [x0, x1] with end values y0, y1 and end tangents m0, m1. */
-static inline double ld_hermite(double x, double x0, double x1, double y0, double y1, double m0,
-                                double m1) {
-  const double h = x1 - x0, t = (x - x0) / h, dy = y1 - y0;
-  const double a = h * m0, b = h * m1;
-  return y0 + t * (a + t * ((3.0 * dy - 2.0 * a - b) + t * (a + b - 2.0 * dy)));
 }
 
 /* The relation through (X_i, Y_i) with tangents M_i there: the secant line through the
@@ -578,42 +599,39 @@ static inline double ld_hermite(double x, double x0, double x1, double y0, doubl
  * last tangent above X_{n−1}. Y_i and M_i are given as cubics in p (offset d):
  * Y_i = F_i · yc_i (yc NULL: Y_i = F_i) with stride y_stride between columns, M_i from mc
  * with stride m_stride. */
-static inline double ld_relation(const pe_state *st, const double *kcol, size_t i, double x,
-                                 double d, const double *yc, size_t y_stride, const double *mc,
+static inline double ld_relation(const pe_state *st, ld_cols *c, size_t i, double x,
+                                 const double *yc, size_t y_stride, const double *mc,
                                  size_t m_stride) {
   const size_t n = st->n_col;
-  const double *f = st->ld_force;
+  const double *f = st->ld_force, d = c->d;
   if (i == n) {
-    const double x_last = f[n - 1] / kcol[n - 1];
     const double y_last =
         yc != NULL ? f[n - 1] * gd_cubic_eval(yc + (n - 1) * y_stride, d) : f[n - 1];
-    return y_last + gd_cubic_eval(mc + (n - 1) * m_stride, d) * (x - x_last);
+    return y_last + gd_cubic_eval(mc + (n - 1) * m_stride, d) * (x - ld_x(st, c, n - 1));
   }
   if (i == 0) { /* Y_0 x / X_0 = (Y_0 / F_0) k_0 x */
-    return (yc != NULL ? gd_cubic_eval(yc, d) : 1.0) * kcol[0] * x;
+    return (yc != NULL ? gd_cubic_eval(yc, d) : 1.0) * ld_k(c, 0) * x;
   }
-  const double x1 = f[i] / kcol[i], x0 = f[i - 1] / kcol[i - 1];
   const double y1 = yc != NULL ? f[i] * gd_cubic_eval(yc + i * y_stride, d) : f[i];
   const double y0 = yc != NULL ? f[i - 1] * gd_cubic_eval(yc + (i - 1) * y_stride, d) : f[i - 1];
-  return ld_hermite(x, x0, x1, y0, y1, gd_cubic_eval(mc + (i - 1) * m_stride, d),
-                    gd_cubic_eval(mc + i * m_stride, d));
+  const double m0 = gd_cubic_eval(mc + (i - 1) * m_stride, d);
+  const double m1 = gd_cubic_eval(mc + i * m_stride, d);
+  const double inv_h = ld_inv_h(st, c, i), h = ld_x(st, c, i) - ld_x(st, c, i - 1);
+  /* cubic Hermite in t = (x − X_{i−1}) / h with end values y0, y1 and tangents m0, m1 */
+  const double t = (x - ld_x(st, c, i - 1)) * inv_h, dy = y1 - y0;
+  const double a = h * m0, b = h * m1;
+  return y0 + t * (a + t * ((3.0 * dy - 2.0 * a - b) + t * (a + b - 2.0 * dy)));
 }
 
-/* F(p, x): the mesh relation through (0, 0) and (X_i, F_i). */
+/* F(p, x): the mesh relation through (X_i, F_i). */
 static double pe_load_force(const void *state, double p, double x) {
   const pe_state *st = state;
   const size_t n = st->n_col;
   const size_t s = pe_segment(st, p);
-  const double d = p - st->node_p[s];
-  const double *kc = st->ld_kc + s * n * GD_CUBIC_N;
-  double kcol[GD_PE_MAX_GRID];
-  ld_cols_reset(kcol, n);
-  const size_t i = ld_bracket(st, kc, d, x, kcol);
-  ld_col(kc, d, kcol, i < n ? i : n - 1);
-  if (i > 0) {
-    ld_col(kc, d, kcol, i - 1);
-  }
-  return ld_relation(st, kcol, i, x, d, NULL, 0, st->ld_tc + s * n * GD_CUBIC_N, GD_CUBIC_N);
+  ld_cols c;
+  ld_cols_init(&c, st->ld_kc + s * n * GD_CUBIC_N, p - st->node_p[s]);
+  const size_t i = ld_bracket(st, &c, x);
+  return ld_relation(st, &c, i, x, NULL, 0, st->ld_tc + s * n * GD_CUBIC_N, GD_CUBIC_N);
 }
 
 static int pe_pairs(const void *state, double phase) {
@@ -681,20 +699,16 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
   const double *kc = st->ld_kc + s * nc * GD_CUBIC_N;
   const double *sig = st->ld_sigc + s * nc * ns * GD_CUBIC_N;
   const double *tau = st->ld_tauc + s * nc * ns * GD_CUBIC_N;
-  double kcol[GD_PE_MAX_GRID];
-  ld_cols_reset(kcol, nc);
+  ld_cols c;
+  ld_cols_init(&c, kc, d);
   for (int j = 0; j < n; ++j) {
     if (!(u[j] > 0.0) || !(kappa[j] > 0.0)) {
       force[j] = 0.0;
       continue;
     }
     const size_t slot = (size_t)(slot0 + j);
-    const size_t i = ld_bracket(st, kc, d, u[j], kcol);
-    ld_col(kc, d, kcol, i < nc ? i : nc - 1);
-    if (i > 0) {
-      ld_col(kc, d, kcol, i - 1);
-    }
-    force[j] = ld_relation(st, kcol, i, u[j], d, sig + slot * GD_CUBIC_N, ns * GD_CUBIC_N,
+    const size_t i = ld_bracket(st, &c, u[j]);
+    force[j] = ld_relation(st, &c, i, u[j], sig + slot * GD_CUBIC_N, ns * GD_CUBIC_N,
                            tau + slot * GD_CUBIC_N, ns * GD_CUBIC_N);
   }
 }

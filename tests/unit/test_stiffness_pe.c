@@ -3,9 +3,9 @@
  *
  * References: the model is a periodic table of the load-sharing solution, so at its table
  * phases it must equal gd_mesh_solve's secant stiffness (independent path through the
- * public API, 1e-12); between them linear interpolation of a smooth curve (1e-5 at 256
- * points, the curvature bound of the Table-1 curve); the pair count follows ε_α = n0 + f
- * (n0 + 1 on [0, f), n0 on [f, 1)); the jump sits within GD_PE_JUMP_WIDTH (1e-9) of f.
+ * public API, 1e-12); between them cubic Hermite interpolation of a smooth curve (1e-8 at
+ * 256 points, GD_PE_MID_TOL); the pair count follows ε_α = n0 + f
+ * (n0 + 1 on [0, f), n0 on [f, 1)); the jump sits within GD_PE_JUMP_WIDTH (2.5e-10) of f.
  * Tables over torque: exact at the grid torques, linear between, clamped outside.
  * Secant stiffness F/δ rises with load because Palmgren's δ_H ∝ F^0.9 softens less than
  * linearly (all other terms are linear).
@@ -40,6 +40,11 @@ static gd_stiffness *make_model(const gd_pair *pair, double torque) {
   return s;
 }
 
+/* Midway between the 256 table points the C1 cubic Hermite interpolant (Bessel tangents,
+ * O(h³)) of the smooth k(p) is within this of the load sharing itself (measured 9.8e-10
+ * Table 1, 4.5e-10 HCR; the piecewise-linear table it replaced was within 1e-5). */
+#define GD_PE_MID_TOL 1e-8
+
 static void test_model_matches_load_sharing(void **state) {
   (void)state;
   gd_pair_params pp[2] = {gd_test_table1(), gd_test_hcr()};
@@ -54,6 +59,7 @@ static void test_model_matches_load_sharing(void **state) {
     const gd_pair_geom *g = gd_pair_get_geom(pair);
     const double force = 500.0 / g->gear[GD_PINION].base_radius;
     const double eps = g->contact_ratio, f = eps - floor(eps);
+    double worst_mid = 0.0;
     for (int i = 0; i < 256; ++i) {
       gd_mesh_state ms;
       const double p = i / 256.0;
@@ -63,13 +69,16 @@ static void test_model_matches_load_sharing(void **state) {
       assert_int_equal(gd_mesh_solve(m, p, force, NULL, &ms, &err), GD_OK);
       assert_rel(gd_stiffness_eval(s, p), ms.k_secant, 1e-12);
       assert_int_equal(gd_stiffness_pairs_in_contact(s, p), ms.n_pairs);
-      /* midway between table points: linear interpolation of a smooth curve */
+      /* midway between table points: cubic Hermite interpolation of a smooth curve */
       const double q = (i + 0.5) / 256.0;
       if (fabs(q - f) > 1.0 / 256.0 && q < 1.0 - 1.0 / 512.0) {
         assert_int_equal(gd_mesh_solve(m, q, force, NULL, &ms, &err), GD_OK);
-        assert_rel(gd_stiffness_eval(s, q), ms.k_secant, 1e-5);
+        assert_rel(gd_stiffness_eval(s, q), ms.k_secant, GD_PE_MID_TOL);
+        worst_mid = fmax(worst_mid, fabs(gd_stiffness_eval(s, q) / ms.k_secant - 1.0));
       }
     }
+    print_message("%s: max relative error midway between the table points %.2e\n",
+                  c == 0 ? "Table 1" : "HCR", worst_mid);
     /* the jump at f: both sides */
     gd_mesh_state before, after;
     assert_int_equal(gd_mesh_solve(m, f - 1e-7, force, NULL, &before, &err), GD_OK);
@@ -77,12 +86,13 @@ static void test_model_matches_load_sharing(void **state) {
     assert_int_equal(before.n_pairs, after.n_pairs + 1);
     assert_rel(gd_stiffness_eval(s, f - 2e-9), before.k_secant, 1e-5);
     assert_rel(gd_stiffness_eval(s, f + 1e-9), after.k_secant, 1e-5);
+    /* the jumps alone are breakpoints (their 2.5e-10-wide ramps lie inside the 1e-9 the
+     * dynamic model keeps from a breakpoint) */
     const double *bp = NULL;
-    assert_int_equal(gd_stiffness_breakpoints(s, &bp), 4);
+    assert_int_equal(gd_stiffness_breakpoints(s, &bp), 2);
     assert_true(bp[0] == 0.0);
-    assert_rel(bp[1], f - 1e-9, 1e-12);
-    assert_rel(bp[2], f, 1e-15);
-    assert_rel(bp[3], 1.0 - 1e-9, 1e-15);
+    assert_rel(bp[1], f, 1e-15);
+    assert_rel(gd_stiffness_eval(s, 1.0 - 1e-9), gd_stiffness_eval(s, 1.0 - 2e-9), 1e-6);
     double kmin, kmax;
     gd_stiffness_range(s, &kmin, &kmax);
     assert_true(kmin < gd_stiffness_mean(s) && gd_stiffness_mean(s) < kmax);
