@@ -211,30 +211,43 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
       q->kb[j] = pp->kb0[j] + pp->kbs[j] * dp;
     }
   } else {
+    /* The back slots only when asked (else kb, fb_el are left undefined: no back pair is
+     * loaded, so nothing reads them); the load-dependent forces are written for every slot
+     * of an evaluated flank. */
     const int seg_back = pp->seg ? back : 1;
     double uw[GD_MODEL_MAX_SLOTS], ub[GD_MODEL_MAX_SLOTS];
     const int ld = m->load_dependent;
-    for (int j = 0; j < n; ++j) {
-      q->kb[j] = 0.0;
-      q->fw_el[j] = 0.0;
-      q->fb_el[j] = 0.0;
-      if (ld) {
-        const unsigned bit = 1u << j;
-        uw[j] = all_w || (pp->on_w & bit) ? q->x + q->ew[j] : 0.0;
-        ub[j] = all || (pp->on_b & bit) ? -(q->x + m->backlash + q->eb[j]) : 0.0;
+    if (ld) {
+      for (int j = 0; j < n; ++j) {
+        uw[j] = all_w || (pp->on_w & (1u << j)) ? q->x + q->ew[j] : 0.0;
+      }
+      for (int j = 0; seg_back && j < n; ++j) {
+        ub[j] = all || (pp->on_b & (1u << j)) ? -(q->x + m->backlash + q->eb[j]) : 0.0;
       }
     }
     slots_eval(m, q->pk, q->nw, q->nb, seg_back, ld ? uw : NULL, ld ? ub : NULL, q->kw, q->kb,
                q->fw_el, q->fb_el);
+    if (!seg_back) { /* kb is not read (every use is behind a loaded back slot's bit) */
+      q->u = q->pk - q->nw;
+      q->v = q->pk + pp->delta - q->nb;
+      double kw_sum = 0.0;
+      for (int j = 0; j < n; ++j) {
+        kw_sum += q->kw[j];
+      }
+      q->kw_sum = kw_sum;
+      q->kb_sum = 0.0;
+      return;
+    }
   }
   q->u = q->pk - q->nw;
   q->v = q->pk + pp->delta - q->nb;
-  q->kw_sum = 0.0;
-  q->kb_sum = 0.0;
+  double kw_sum = 0.0, kb_sum = 0.0;
   for (int j = 0; j < n; ++j) {
-    q->kw_sum += q->kw[j];
-    q->kb_sum += q->kb[j];
+    kw_sum += q->kw[j];
+    kb_sum += q->kb[j];
   }
+  q->kw_sum = kw_sum;
+  q->kb_sum = kb_sum;
 }
 
 /* Damping of a pair: proportional to its stiffness (c_j = 2ζ k_j √(m_e/k_mean)); with the

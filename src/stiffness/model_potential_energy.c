@@ -659,48 +659,16 @@ static double pe_pair(const void *state, double a) {
                        p - st->node_p[s]);
 }
 
-/* The pairs of ages a0 + j with one segment lookup (they share frac(a0)); the load-dependent
- * force of pair j through (X_i, σ_ij F_i) on the same brackets as pe_load_force, the grid
- * columns k_i evaluated once for all pairs. */
-static void pe_pairs_eval(const void *state, double a0, int n, const double *u, double *kappa,
-                          double *force) {
-  const pe_state *st = state;
-  double j0 = 0.0, p = a0;
-  if (!(a0 >= 0.0 && a0 < 1.0)) { /* the callers' usual a0 is a wrapped phase */
-    j0 = floor(a0);
-    p = a0 - j0;
-    if (!(p < 1.0)) { /* rounding of a tiny negative a0 */
-      p = 0.0;
-      j0 += 1.0;
-    }
-  }
-  const size_t s = pe_segment(st, p);
-  const double d = p - st->node_p[s];
-  const size_t ns = (size_t)st->n_slot;
-  const double *kap = st->kapc + s * ns * GD_CUBIC_N;
-  const int slot0 = (int)j0;
-  for (int j = 0; j < n; ++j) {
-    const double a = a0 + (double)j;
-    const int slot = slot0 + j;
-    kappa[j] = a >= 0.0 && a < st->eps && slot >= 0 && slot < st->n_slot
-                   ? gd_cubic_eval(kap + slot * GD_CUBIC_N, d)
-                   : 0.0;
-  }
-  if (u == NULL || force == NULL) {
-    return;
-  }
-  if (st->ld == NULL) {
-    for (int j = 0; j < n; ++j) {
-      force[j] = u[j] > 0.0 && kappa[j] > 0.0 ? kappa[j] * u[j] : 0.0;
-    }
-    return;
-  }
-  const size_t nc = st->n_col;
-  const double *kc = st->ld_kc + s * nc * GD_CUBIC_N;
+/* The load-dependent forces of the pairs of one flank (segment s at offset d, slot of pair
+ * j: slot0 + j): through (X_i, σ_ij F_i) on the same brackets as pe_load_force, the grid
+ * columns evaluated once for all pairs. Out of line: the κ-only callers stay small. */
+static void pe_pairs_ld(const pe_state *st, size_t s, double d, int slot0, int n,
+                        const double *u, const double *kappa, double *force) {
+  const size_t nc = st->n_col, ns = (size_t)st->n_slot;
   const double *sig = st->ld_sigc + s * nc * ns * GD_CUBIC_N;
   const double *tau = st->ld_tauc + s * nc * ns * GD_CUBIC_N;
   ld_cols c;
-  ld_cols_init(&c, kc, d);
+  ld_cols_init(&c, st->ld_kc + s * nc * GD_CUBIC_N, d);
   for (int j = 0; j < n; ++j) {
     if (!(u[j] > 0.0) || !(kappa[j] > 0.0)) {
       force[j] = 0.0;
@@ -711,6 +679,52 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
     force[j] = ld_relation(st, &c, i, u[j], sig + slot * GD_CUBIC_N, ns * GD_CUBIC_N,
                            tau + slot * GD_CUBIC_N, ns * GD_CUBIC_N);
   }
+}
+
+/* The pairs of ages a0 + j with one segment lookup (they share frac(a0)). */
+static void pe_pairs_eval(const void *state, double a0, int n, const double *u, double *kappa,
+                          double *force) {
+  const pe_state *st = state;
+  const int ns = st->n_slot;
+  size_t s;
+  double d;
+  int slot0 = 0;
+  if (a0 >= 0.0 && a0 < 1.0) { /* the usual case: a wrapped phase, slot j = pair j */
+    s = pe_segment(st, a0);
+    d = a0 - st->node_p[s];
+    const double *kap = st->kapc + s * (size_t)ns * GD_CUBIC_N;
+    for (int j = 0; j < n; ++j) {
+      kappa[j] = j < ns && a0 + (double)j < st->eps ? gd_cubic_eval(kap + j * GD_CUBIC_N, d)
+                                                     : 0.0;
+    }
+  } else {
+    double j0 = floor(a0), p = a0 - j0;
+    if (!(p < 1.0)) { /* rounding of a tiny negative a0 */
+      p = 0.0;
+      j0 += 1.0;
+    }
+    s = pe_segment(st, p);
+    d = p - st->node_p[s];
+    slot0 = (int)j0;
+    const double *kap = st->kapc + s * (size_t)ns * GD_CUBIC_N;
+    for (int j = 0; j < n; ++j) {
+      const double a = a0 + (double)j;
+      const int slot = slot0 + j;
+      kappa[j] = a >= 0.0 && a < st->eps && slot >= 0 && slot < ns
+                     ? gd_cubic_eval(kap + slot * GD_CUBIC_N, d)
+                     : 0.0;
+    }
+  }
+  if (u == NULL || force == NULL) {
+    return;
+  }
+  if (st->ld == NULL) {
+    for (int j = 0; j < n; ++j) {
+      force[j] = u[j] > 0.0 && kappa[j] > 0.0 ? kappa[j] * u[j] : 0.0;
+    }
+    return;
+  }
+  pe_pairs_ld(st, s, d, slot0, n, u, kappa, force);
 }
 
 const gd_stiffness_type gd_stiffness_type_potential_energy = {
