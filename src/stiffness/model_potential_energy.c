@@ -538,19 +538,22 @@ static gd_status pe_create(gd_stiffness *s, const gd_pair *pair, const gd_stiffn
 }
 
 /* The grid at one phase, evaluated lazily and kept for all pairs of a flank (they share the
- * phase): k_i = k(p, T_i) from the cubics kc at offset d, X_i = F_i / k_i and
- * 1 / (X_i − X_{i−1}); bit i of the masks: known. */
+ * phase): k_i = k(p, T_i) from the cubics kc at offset d, and per bracket i >= 1 the
+ * width h_i = X_i − X_{i−1} and g_i = k_i / D_i, D_i = F_i k_{i−1} − F_{i−1} k_i, so that
+ * t = (x − X_{i−1}) / h_i = (x k_{i−1} − F_{i−1}) g_i: two independent divisions per
+ * bracket (none per pair), instead of X_{i−1}, X_i and then 1 / h_i in a row; bit i of the
+ * masks: known. */
 typedef struct {
   const double *kc;
   double d;
-  uint64_t have_k, have_x, have_h;
-  double k[GD_PE_MAX_GRID], x[GD_PE_MAX_GRID], inv_h[GD_PE_MAX_GRID];
+  uint64_t have_k, have_b;
+  double k[GD_PE_MAX_GRID], h[GD_PE_MAX_GRID], g[GD_PE_MAX_GRID];
 } ld_cols;
 
 static inline void ld_cols_init(ld_cols *c, const double *kc, double d) {
   c->kc = kc;
   c->d = d;
-  c->have_k = c->have_x = c->have_h = 0;
+  c->have_k = c->have_b = 0;
 }
 static inline double ld_k(ld_cols *c, size_t i) {
   const uint64_t bit = (uint64_t)1 << i;
@@ -560,21 +563,15 @@ static inline double ld_k(ld_cols *c, size_t i) {
   }
   return c->k[i];
 }
-static inline double ld_x(const pe_state *st, ld_cols *c, size_t i) {
+static inline void ld_bracket_consts(const pe_state *st, ld_cols *c, size_t i) { /* i >= 1 */
   const uint64_t bit = (uint64_t)1 << i;
-  if (!(c->have_x & bit)) {
-    c->x[i] = st->ld_force[i] / ld_k(c, i);
-    c->have_x |= bit;
+  if (!(c->have_b & bit)) {
+    const double k1 = ld_k(c, i), k0 = ld_k(c, i - 1);
+    const double dd = st->ld_force[i] * k0 - st->ld_force[i - 1] * k1;
+    c->g[i] = k1 / dd;
+    c->h[i] = dd / (k1 * k0);
+    c->have_b |= bit;
   }
-  return c->x[i];
-}
-static inline double ld_inv_h(const pe_state *st, ld_cols *c, size_t i) { /* i >= 1 */
-  const uint64_t bit = (uint64_t)1 << i;
-  if (!(c->have_h & bit)) {
-    c->inv_h[i] = 1.0 / (ld_x(st, c, i) - ld_x(st, c, i - 1));
-    c->have_h |= bit;
-  }
-  return c->inv_h[i];
 }
 
 /* The bracket of deflection x among the points X_i = F_i / k_i of the grid at one phase:
@@ -607,18 +604,19 @@ static inline double ld_relation(const pe_state *st, ld_cols *c, size_t i, doubl
   if (i == n) {
     const double y_last =
         yc != NULL ? f[n - 1] * gd_cubic_eval(yc + (n - 1) * y_stride, d) : f[n - 1];
-    return y_last + gd_cubic_eval(mc + (n - 1) * m_stride, d) * (x - ld_x(st, c, n - 1));
+    const double x_last = f[n - 1] / ld_k(c, n - 1);
+    return y_last + gd_cubic_eval(mc + (n - 1) * m_stride, d) * (x - x_last);
   }
   if (i == 0) { /* Y_0 x / X_0 = (Y_0 / F_0) k_0 x */
     return (yc != NULL ? gd_cubic_eval(yc, d) : 1.0) * ld_k(c, 0) * x;
   }
+  ld_bracket_consts(st, c, i);
   const double y1 = yc != NULL ? f[i] * gd_cubic_eval(yc + i * y_stride, d) : f[i];
   const double y0 = yc != NULL ? f[i - 1] * gd_cubic_eval(yc + (i - 1) * y_stride, d) : f[i - 1];
   const double m0 = gd_cubic_eval(mc + (i - 1) * m_stride, d);
   const double m1 = gd_cubic_eval(mc + i * m_stride, d);
-  const double inv_h = ld_inv_h(st, c, i), h = ld_x(st, c, i) - ld_x(st, c, i - 1);
   /* cubic Hermite in t = (x − X_{i−1}) / h with end values y0, y1 and tangents m0, m1 */
-  const double t = (x - ld_x(st, c, i - 1)) * inv_h, dy = y1 - y0;
+  const double h = c->h[i], t = (x * c->k[i - 1] - f[i - 1]) * c->g[i], dy = y1 - y0;
   const double a = h * m0, b = h * m1;
   return y0 + t * (a + t * ((3.0 * dy - 2.0 * a - b) + t * (a + b - 2.0 * dy)));
 }

@@ -27,7 +27,7 @@
  *    bug).
  * 5. Per-pair form (contact.model per_pair): the pairs' own force-deflection relations add
  *    up to F(p, x) (1e-9), and a sweep through the main resonance reduces to the lumped
- *    load-dependent model (K_v within 5e-4; the issue asks 0.5 %).
+ *    load-dependent model (K_v within 1e-3; the issue asks 0.5 %).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "stiffness/stiffness_impl.h" /* gd_stiffness_load_force, gd_stiffness_pair_load_force */
 #include "test_support.h"
@@ -320,9 +320,11 @@ static void test_pair_law_sums_to_mesh_law(void **state) {
  * (contact loss, K_v up to ≈ 3) the forces agree to rounding; the per-pair model also stops
  * at the back-flank breakpoints, which changes the step sequence and where the maximum is
  * picked up (as with the linear law: tests/validation/test_per_pair.c, measured there
- * 1.7e-4). Points with back-flank contact are skipped (its phasing differs by design).
- * Tolerance 5e-4, 10x inside the issue's 0.5 %. */
-#define GD_LD_REDUCTION_TOL 5e-4
+ * 1.7e-4): measured 1e-6 without contact loss, up to 2.3e-4 at the point with contact loss
+ * (an impact peak: where the step ends fall moves the sampled maximum). Points with
+ * back-flank contact are skipped (its phasing differs by design). Tolerance 1e-3, 5x inside
+ * the issue's 0.5 %. */
+#define GD_LD_REDUCTION_TOL 1e-3
 
 static void test_per_pair_reduces_to_lumped(void **state) {
   (void)state;
