@@ -5,8 +5,8 @@
  * k(p) has a kink at every node (256 per mesh cycle). The kinks are not solver breakpoints,
  * and an explicit Runge–Kutta step across one is rejected or shortened by the error control:
  * the Table-1 demo study took 137 (standard) and 187 (HCR) accepted steps per mesh cycle and
- * 15 % / 27 % rejected steps, against 92 / 96 and 1 % with this interpolant. Its derivative is
- * continuous, so the steps see the smooth function the tooth mechanics describes.
+ * 15 % / 27 % rejected steps, against 90 / 93 and 4–5 % with this interpolant. Its derivative
+ * is continuous, so the steps see the smooth function the tooth mechanics describes.
  *
  * Why Bessel tangents (the derivative at a node of the parabola through it and its two
  * neighbours; de Boor, A Practical Guide to Splines, 2001, ch. IV; Fritsch & Carlson 1980
@@ -18,9 +18,10 @@
  * model needs to reduce to the lumped one. Monotone rules are nonlinear in the values (the
  * sum would hold only at the nodes); k is smooth between its jumps, so overshoot is not an
  * issue. Accuracy O(h³) (h = 1/256 of a mesh cycle: 1e-9 relative midway between the nodes
- * for the Table-1 pair, against 1e-5 of the linear table; tests/unit/test_stiffness_pe.c). No Debian library offers this for a list of runs split by
- * jump segments with the coefficients exposed for an inline evaluation in the ODE
- * right-hand side (GSL's cspline is global, its Akima and Steffen rules are nonlinear).
+ * for the Table-1 pair, against 1e-5 of the linear table; tests/unit/test_stiffness_pe.c).
+ * No Debian library offers this for a list of runs split by jump segments with the
+ * coefficients exposed for an inline evaluation in the ODE right-hand side (GSL's cspline is
+ * global, its Akima and Steffen rules are nonlinear).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "stiffness/stiffness_impl.h"
 
