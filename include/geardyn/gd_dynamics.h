@@ -132,10 +132,13 @@ size_t gd_model_observe_pairs(const gd_model *m, double t, const double *y, gd_p
  *  gd_ode_reset): the per-pair model renumbers its pairs at the cycle boundaries and takes
  *  the pair modes from the state; the lumped model does nothing. */
 void gd_model_begin_segment(gd_model *m, double t, const double *y);
-/** 1 if some pair's contact mode lies clearly on the wrong side of its switching surface
- *  at (t, y) (|deflection| > tol): a missed event. The per-pair counterpart of checking
- *  gd_model_contact against the deflection. */
-int gd_model_contact_mismatch(const gd_model *m, double t, const double *y, double tol);
+/** 1 if the contact mode (lumped) or some pair's mode (per-pair) lies clearly on the wrong
+ *  side of its switching surface at (t, y): a missed event. "Clearly" is beyond
+ *  tol + tol_per_rate·|x'| (m; tol_per_rate in s, so that a fast motion over the last step
+ *  is allowed for). Writes the mesh deflection x (m) at (t, y) into *x. Cheap: meant for
+ *  every step end. */
+int gd_model_contact_mismatch(const gd_model *m, double t, const double *y, double tol,
+                              double tol_per_rate, double *x);
 gd_contact_model gd_model_contact_model(const gd_model *m);
 /** Mesh cycles after which the excitation repeats: 1 without per-tooth errors, else z1
  *  (pinion errors only), z2 (gear errors only) or the hunting period lcm(z1, z2). */

@@ -64,10 +64,8 @@ gd_steady_params gd_steady_params_default(void) {
 typedef struct {
   const gd_model *m;
   double x_tol;            /* m, see GD_CONTACT_CONSISTENCY_REL */
-  double x_tol_step;       /* m, x_tol plus the share of the motion over the current step */
   double backlash;         /* m */
   int inconsistent;        /* a step ended on the wrong side for the contact state */
-  int per_pair;            /* contact.model per_pair: check each pair's mode */
   unsigned long segment;   /* index of the current integration segment */
   int n_prev;              /* uniform samples kept for the parabolic refinement (0…2) */
   double prev_f[2], prev_dte[2];
@@ -156,45 +154,29 @@ static void record_extremum(gd_recorder *r, const gd_model_obs *o) {
   }
 }
 
-/* True if x lies clearly outside the region of the contact state (a missed switch). */
-static int contact_inconsistent(const gd_recorder *r, const gd_model_obs *o) {
-  const double x = o->deflection;
-  const double tol = r->x_tol_step;
-  switch (o->contact) {
-  case GD_CONTACT_FLANK:
-    return x < -tol;
-  case GD_CONTACT_LOSS:
-    return x > tol || x < -r->backlash - tol;
-  case GD_CONTACT_BACK:
-  default:
-    return x > -r->backlash + tol;
-  }
-}
-
 static int steady_observer(const gd_ode *ode, double t_old, double t_new, void *ctx) {
   gd_recorder *r = ctx;
   double y[GD_MODEL_DIM];
   gd_model_obs o;
-  /* step end (the current state, see gd_ode_observer): the guard against missed switches,
-   * and extrema between samples */
+  /* step end (the current state, see gd_ode_observer): the guard against missed switches
+   * at every step (only the deflection: cheap, most steps are settling), then in the
+   * record window the extrema between samples */
   const double *ys = gd_ode_state(ode);
-  gd_model_observe(r->m, t_new, ys, &o);
   /* the tolerance also grows with the motion over the step, so that a step cut at an event
    * (x just past the root) of a very fast, e.g. diverging, response is not taken for a
    * missed switch */
-  const double tol = r->x_tol + GD_CONTACT_CONSISTENCY_REL * fabs(o.deflection_rate) * (t_new - t_old);
-  r->x_tol_step = tol;
-  /* per-pair model: every pair's mode against its own deflection */
-  if (r->per_pair ? gd_model_contact_mismatch(r->m, t_new, ys, tol)
-                  : contact_inconsistent(r, &o)) {
+  double x;
+  if (gd_model_contact_mismatch(r->m, t_new, ys, r->x_tol,
+                                GD_CONTACT_CONSISTENCY_REL * (t_new - t_old), &x)) {
     r->inconsistent = 1;
     r->bad_t = t_new;
-    r->bad_x = o.deflection;
+    r->bad_x = x;
     return 1;
   }
   if (t_new < r->t_record) {
     return 0;
   }
+  gd_model_observe(r->m, t_new, ys, &o);
   if (t_new > r->t_record) {
     record_extremum(r, &o);
     const double a = fmax(t_old, r->t_record), b = fmin(t_new, r->t_end);
@@ -279,7 +261,6 @@ gd_status gd_steady_run(gd_model *m, gd_ode *ode, const gd_steady_params *sp,
 
   gd_recorder r = {0};
   r.m = m;
-  r.per_pair = gd_model_contact_model(m) == GD_CONTACT_MODEL_PER_PAIR;
   r.x_tol = GD_CONTACT_CONSISTENCY_REL * gd_model_static_force(m) / gd_model_mean_stiffness(m);
   r.backlash = gd_pair_get_params(gd_model_pair(m))->backlash;
   r.t_record = (double)sp->settle_cycles * period;

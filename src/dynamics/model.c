@@ -244,7 +244,9 @@ typedef struct {
  * short Taylor series of the small angle step d. The base is exact, so no error accumulates;
  * the cache only changes rounding (results stay deterministic). libm stays the cross-check
  * (tests/unit/test_model.c). */
-static void te_sincos(const gd_model *m, double t, double phase, double *sn, double *cs) {
+static inline __attribute__((always_inline)) void te_sincos(const gd_model *m, double t,
+                                                            double phase, double *sn,
+                                                            double *cs) {
   gd_te_cache *c = m->te;
   if (c->valid) {
     if (t == c->t_last) {
@@ -371,6 +373,23 @@ static int model_rhs(double t, const double *y, double *dydt, void *ctx) {
   return 0;
 }
 
+/* model_rhs for the plain lumped model (no friction, force linear in x): the same arithmetic
+ * without the branches and the friction result of the general form. */
+static int model_rhs_plain(double t, const double *y, double *dydt, void *ctx) {
+  const gd_model *m = ctx;
+  gd_kin q;
+  model_kinematics(m, t, y, &q);
+  double f = 0.0;
+  if (m->contact != GD_CONTACT_LOSS) {
+    model_mesh_coeffs(m, &q);
+    f = gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
+  }
+  dydt[0] = y[2];
+  dydt[1] = y[3];
+  gd_model_accelerations(m, f, 0, 0.0, 0.0, dydt);
+  return 0;
+}
+
 static int model_events(double t, const double *y, double *g, void *ctx) {
   const gd_model *m = ctx;
   gd_kin q;
@@ -406,7 +425,7 @@ gd_ode_system gd_model_system(gd_model *m) {
   gd_ode_system sys;
   sys.dim = GD_MODEL_DIM;
   sys.n_events = m->backlash > 0.0 ? 2u : 1u;
-  sys.rhs = model_rhs;
+  sys.rhs = (m->friction == NULL && !m->load_dependent) ? model_rhs_plain : model_rhs;
   sys.events = model_events;
   sys.on_event = model_on_event;
   sys.ctx = m;
@@ -439,12 +458,15 @@ void gd_model_begin_segment(gd_model *m, double t, const double *y) {
   }
 }
 
-int gd_model_contact_mismatch(const gd_model *m, double t, const double *y, double tol) {
+int gd_model_contact_mismatch(const gd_model *m, double t, const double *y, double tol,
+                              double tol_per_rate, double *x) {
+  gd_kin q;
+  model_kinematics(m, t, y, &q);
+  *x = q.x;
+  tol += tol_per_rate * fabs(q.xdot);
   if (m->pairs != NULL) {
     return gd_pairs_mismatch(m, t, y, tol);
   }
-  gd_kin q;
-  model_kinematics(m, t, y, &q);
   switch (m->contact) {
   case GD_CONTACT_FLANK:
     return q.x < -tol;

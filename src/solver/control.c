@@ -53,7 +53,8 @@ double gd_ode_control_accepted(gd_ode_control *c, double err, double h, bool aft
   if (after_reject && fac > 1.0) {
     fac = 1.0;
   }
-  c->log_err_old = fmax(lerr, c->log_err_floor);
+  /* = fmax (lerr is finite or −inf here), without the libm call of every step */
+  c->log_err_old = lerr > c->log_err_floor ? lerr : c->log_err_floor;
   return h * fac;
 }
 

@@ -54,11 +54,18 @@
 #define D7 (69997945.0 / 29380423.0)
 
 enum { DOPRI5_STAGES = 7, DOPRI5_NEW_EVALS = 6, DOPRI5_DENSE = 5 };
+/** System size with its own unrolled copy of the step (the 4-state lumped gear model,
+ *  y = [φ1, φ2, ω1, ω2], is most of the work of a sweep); other sizes use the loop. */
+#define GD_DOPRI5_FIXED_DIM ((size_t)4)
 
-static int dopri5_step(const gd_ode_system *sys, double t, double h, const double *y,
-                       double *const *k, double *ynew, double *ytmp, double rtol,
-                       double atol, double *err, unsigned long *nfev) {
-  const size_t n = sys->dim;
+/* The step for dimension n. Always inlined: dopri5_step calls it once with a literal
+ * GD_DOPRI5_FIXED_DIM (the lumped gear model's 4 states), so that the compiler unrolls the
+ * stage loops for that size, and once with the run-time dim. The arithmetic is the same
+ * element by element in both (no reassociation), so results are bit-identical. */
+static inline __attribute__((always_inline)) int
+dopri5_step_n(const gd_ode_system *sys, size_t n, double t, double h, const double *y,
+              double *const *k, double *ynew, double *ytmp, double rtol, double atol,
+              double *err, unsigned long *nfev) {
   void *ctx = sys->ctx;
   /* The vectors are distinct workspace blocks: restrict lets the compiler keep the stage
    * loops in registers / vectorise them. */
@@ -131,8 +138,20 @@ static int dopri5_step(const gd_ode_system *sys, double t, double h, const doubl
   return 0;
 }
 
-static void dopri5_dense_prepare(size_t n, double h, const double *y, const double *ynew,
-                                 double *const *k, double *cont) {
+__attribute__((target_clones("avx2", "default"))) static int
+dopri5_step(const gd_ode_system *sys, double t, double h, const double *y,
+                       double *const *k, double *ynew, double *ytmp, double rtol,
+                       double atol, double *err, unsigned long *nfev) {
+  if (sys->dim == GD_DOPRI5_FIXED_DIM) {
+    return dopri5_step_n(sys, GD_DOPRI5_FIXED_DIM, t, h, y, k, ynew, ytmp, rtol, atol, err,
+                         nfev);
+  }
+  return dopri5_step_n(sys, sys->dim, t, h, y, k, ynew, ytmp, rtol, atol, err, nfev);
+}
+
+static inline __attribute__((always_inline)) void
+dopri5_dense_prepare_n(size_t n, double h, const double *y, const double *ynew,
+                       double *const *k, double *cont) {
   const double *k1 = k[0], *k3 = k[2], *k4 = k[3], *k5 = k[4], *k6 = k[5], *k7 = k[6];
   double *r1 = cont, *r2 = cont + n, *r3 = cont + 2 * n, *r4 = cont + 3 * n,
          *r5 = cont + 4 * n;
@@ -144,6 +163,15 @@ static void dopri5_dense_prepare(size_t n, double h, const double *y, const doub
     r3[i] = bspl;
     r4[i] = ydiff - h * k7[i] - bspl;
     r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+  }
+}
+
+static void dopri5_dense_prepare(size_t n, double h, const double *y, const double *ynew,
+                                 double *const *k, double *cont) {
+  if (n == GD_DOPRI5_FIXED_DIM) {
+    dopri5_dense_prepare_n(GD_DOPRI5_FIXED_DIM, h, y, ynew, k, cont);
+  } else {
+    dopri5_dense_prepare_n(n, h, y, ynew, k, cont);
   }
 }
 

@@ -164,6 +164,16 @@ gd_status gd_ode_events_step(gd_ode *ode, double t0, double h, double t1, double
     return st;
   }
   const size_t m = ode->nev;
+  /* Fast path (most steps): every sign known and none changed; commit then only swaps. */
+  bool quiet = true;
+  for (size_t i = 0; i < m; ++i) {
+    const double g = ode->g_new[i];
+    quiet = quiet && (ode->g_sign[i] > 0 ? g >= 0.0 : (ode->g_sign[i] < 0 && g <= 0.0));
+  }
+  ode->events_quiet = quiet;
+  if (quiet) {
+    return GD_OK;
+  }
   const double tol = event_tolerance(ode, t0, t1, h);
 
   bool unknown = false;
@@ -235,7 +245,9 @@ gd_status gd_ode_events_step(gd_ode *ode, double t0, double h, double t1, double
 }
 
 void gd_ode_events_commit(gd_ode *ode) {
-  for (size_t i = 0; i < ode->nev; ++i) {
+  /* quiet: all signs known and kept, so no sign or threshold changes (a known sign always
+   * has g_thr = 0) */
+  for (size_t i = 0; !ode->events_quiet && i < ode->nev; ++i) {
     const double g = ode->g_new[i];
     if (ode->g_sign[i] == 0 && !(fabs(g) > ode->g_thr[i])) {
       continue; /* still indistinguishable from the old root */

@@ -48,7 +48,8 @@ double gd_ode_h_min(const gd_ode *ode, double t) {
   if (ode->par.h_min > 0.0) {
     return ode->par.h_min;
   }
-  return GD_HMIN_ULPS * DBL_EPSILON * fmax(fabs(t), 1.0);
+  const double at = fabs(t);
+  return GD_HMIN_ULPS * DBL_EPSILON * (at > 1.0 ? at : 1.0); /* every step: no libm call */
 }
 
 /* "[y0, y1, ...]" with %.9g, truncated after GD_MSG_MAX_STATES values. */
@@ -192,6 +193,7 @@ gd_status gd_ode_reset(gd_ode *ode, double t, const double *y) {
   ode->f_valid = false;
   ode->g_valid = false;
   ode->dense_valid = false;
+  ode->dense_pending = false;
   ode->have_last_event = false;
   ode->chatter = 0;
   ode->h_last = 0.0;
@@ -212,7 +214,26 @@ double gd_ode_last_step(const gd_ode *ode) { return ode->h_last; }
 gd_ode_stats gd_ode_get_stats(const gd_ode *ode) { return ode->stats; }
 void gd_ode_stats_reset(gd_ode *ode) { memset(&ode->stats, 0, sizeof ode->stats); }
 
+/* The coefficients of the accepted step from the swapped layout (see dense_pending). */
+static void dense_materialize(gd_ode *ode) {
+  double *k[GD_ODE_MAX_STAGES];
+  const size_t last = ode->type->stages - 1;
+  for (size_t s = 0; s <= last; ++s) {
+    k[s] = ode->k[s];
+  }
+  k[0] = ode->k[last];
+  k[last] = ode->k[0];
+  ode->type->dense_prepare(ode->dim, ode->dense_h, ode->ynew, ode->y, k, ode->cont);
+  ode->dense_valid = true;
+  ode->dense_pending = false;
+}
+
 void gd_ode_dense(const gd_ode *ode, double t, double *y) {
+  if (ode->dense_pending) {
+    /* a lazily filled cache of an object the caller owns non-const (observers get a const
+     * view): most accepted steps are never sampled, so the coefficients are made here */
+    dense_materialize((gd_ode *)ode);
+  }
   if (!ode->dense_valid) {
     memcpy(y, ode->y, ode->dim * sizeof(double));
     return;
@@ -408,6 +429,10 @@ gd_status gd_ode_advance(gd_ode *ode, double t_stop, gd_ode_observer observer, v
     ++steps;
 
     double e = 0.0;
+    if (ode->dense_pending) { /* the trial overwrites ynew and the stages */
+      ode->dense_pending = false;
+      ode->dense_valid = false;
+    }
     const int rc = type->step(&ode->sys, t0, h, ode->y, ode->k, ode->ynew, ode->ytmp, rtol,
                               atol, &e, &ode->stats.rhs_evals);
     if (rc != 0) {
@@ -432,6 +457,7 @@ gd_status gd_ode_advance(gd_ode *ode, double t_stop, gd_ode_observer observer, v
     nonfinite = false;
     const double t1 = last ? t_stop : t0 + h; /* bit-exact stop time */
     ode->dense_valid = false;
+    ode->dense_pending = false;
     ode->dense_t0 = t0;
     ode->dense_h = h;
 
@@ -454,10 +480,9 @@ gd_status gd_ode_advance(gd_ode *ode, double t_stop, gd_ode_observer observer, v
       }
     }
 
-    if (observer != NULL || last) {
-      gd_ode_dense_prepare_step(ode);
-      ode->dense_t1 = t1;
-    }
+    ode->dense_t1 = t1;
+    /* coefficients on demand (gd_ode_dense), unless the event search made them already */
+    ode->dense_pending = !ode->dense_valid;
     double *tmp = ode->y;
     ode->y = ode->ynew;
     ode->ynew = tmp;

@@ -100,6 +100,11 @@ struct gd_ode {
   double dense_h;   /**< full size of that step (not the event-cut size) */
   double dense_t1;  /**< end of the interval given to the observer */
   bool dense_valid;
+  /** The last accepted step's coefficients are not computed yet (lazily, on the first
+   *  gd_ode_dense): y/ynew and k[0]/k[last] are already swapped for the next step, so
+   *  ynew holds the step's start and k[last] its first stage. Cleared when the next trial
+   *  step starts (which overwrites them). */
+  bool dense_pending;
 
   /* Events (arrays of nev). */
   double *g_old;   /**< g at the current point */
@@ -112,6 +117,7 @@ struct gd_ode {
   gd_ode_fired *fired; /**< events located at the current event time (nev) */
   size_t n_fired;
   bool g_valid;        /**< g_old/g_sign are up to date for (t, y) */
+  bool events_quiet;   /**< the last gd_ode_events_step saw no sign change, no unknown sign */
   bool have_last_event;
   double t_last_event;
   unsigned long chatter; /**< consecutive events within h_min of the previous one */
