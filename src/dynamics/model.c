@@ -22,6 +22,16 @@ enum { GD_EVENT_FLANK = 0, GD_EVENT_BACK = 1 };
  * at the rounding level of the libm values. A step of the sweeps is ~0.05 rad of the
  * mesh cycle, so the base is refreshed about every other step. */
 #define GD_TE_TAYLOR_MAX_RAD 0.1
+/* Taylor coefficients of sin d (−1/3!, 1/5!, −1/7!, 1/9!) and cos d (−1/2!, 1/4!, −1/6!,
+ * 1/8!); with |d| <= 0.1 the first omitted terms (d^11/11!, d^10/10!) are below 3e-17. */
+#define GD_S3 (-1.0 / 6.0)
+#define GD_S5 (1.0 / 120.0)
+#define GD_S7 (-1.0 / 5040.0)
+#define GD_S9 (1.0 / 362880.0)
+#define GD_C2 (-0.5)
+#define GD_C4 (1.0 / 24.0)
+#define GD_C6 (-1.0 / 720.0)
+#define GD_C8 (1.0 / 40320.0)
 
 /* Quasi-static load balance with friction (model_balance_load): midpoint samples over one
  * mesh cycle and fixed-point sweeps of F = (T1 − M_f1(F)) / r_b1 per sample. The map
@@ -154,6 +164,10 @@ gd_status gd_model_create(const gd_pair *pair, const gd_stiffness *stiffness,
    * (DESIGN.md "Definitions"); constant law c = 2 zeta sqrt(k_mean m_e). */
   m->damping_per_k = 2.0 * params->damping_ratio * sqrt(m->m_e / m->k_mean);
   m->damping_const = 2.0 * params->damping_ratio * sqrt(m->k_mean * m->m_e);
+  m->c_per_k = m->proportional ? m->damping_per_k : 0.0;
+  m->c_fixed = m->proportional ? 0.0 : m->damping_const;
+  m->win_clo = -INFINITY; /* no window */
+  m->win_chi = INFINITY;
   m->speed = 0.0;
   m->mesh_freq = 0.0;
   m->phase0 = 0.0;
@@ -163,6 +177,8 @@ gd_status gd_model_create(const gd_pair *pair, const gd_stiffness *stiffness,
     free(m);
     return gd_error_set(err, GD_ENOMEM, "gd_model_create: out of memory");
   }
+  m->te->t = NAN; /* invalid until used */
+  m->te->t_last = NAN;
   m->params.pitch_error[0] = NULL; /* owned copies are made by the per-pair form */
   m->params.pitch_error[1] = NULL;
   m->params.n_pitch_error[0] = 0;
@@ -223,7 +239,11 @@ gd_status gd_model_set_operating_point(gd_model *m, double pinion_speed, double 
   /* One mesh cycle per pinion tooth: f_m = Omega_1 z_1 / (2 pi). */
   m->mesh_freq = pinion_speed * (double)pp->gear[GD_PINION].teeth / GD_TWO_PI;
   m->phase0 = phase0;
-  m->te->valid = 0;
+  /* products of the rhs formed once, in the order the expressions had (bit-identical) */
+  m->mesh_omega = GD_TWO_PI * m->mesh_freq;
+  m->te_rate_amp = m->params.te_amplitude * GD_TWO_PI * m->mesh_freq;
+  m->te->t = NAN; /* invalid: no Taylor step from it, no time equals it */
+  m->te->t_last = NAN;
   if (m->friction != NULL) {
     gd_friction_set_speed(m->friction, pinion_speed,
                           GD_FRICTION_TABLE_LOAD_FACTOR * gd_model_static_force(m));
@@ -248,28 +268,25 @@ static inline __attribute__((always_inline)) void te_sincos(const gd_model *m, d
                                                             double phase, double *sn,
                                                             double *cs) {
   gd_te_cache *c = m->te;
-  if (c->valid) {
-    if (t == c->t_last) {
-      *sn = c->s_last;
-      *cs = c->c_last;
-      return;
-    }
-    const double d = GD_TWO_PI * m->mesh_freq * (t - c->t);
-    if (fabs(d) <= GD_TE_TAYLOR_MAX_RAD) {
-      const double d2 = d * d;
-      /* Horner forms of the Taylor series to d^9 and d^8 (reciprocals are constants) */
-      const double sd =
-          d * (1.0 - d2 * (1.0 / 6.0) *
-                         (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0) * (1.0 - d2 * (1.0 / 72.0)))));
-      const double cd =
-          1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0) * (1.0 - d2 * (1.0 / 56.0))));
-      *sn = c->s * cd + c->c * sd;
-      *cs = c->c * cd - c->s * sd;
-      c->t_last = t;
-      c->s_last = *sn;
-      c->c_last = *cs;
-      return;
-    }
+  /* an invalid cache has t = t_last = NaN: both tests below fail */
+  if (t == c->t_last) {
+    *sn = c->s_last;
+    *cs = c->c_last;
+    return;
+  }
+  const double d = m->mesh_omega * (t - c->t);
+  if (fabs(d) <= GD_TE_TAYLOR_MAX_RAD) {
+    const double d2 = d * d;
+    /* Taylor series to d^9 and d^8 in Horner form with the coefficients 1/n! folded */
+    const double sd =
+        d + d * d2 * (GD_S3 + d2 * (GD_S5 + d2 * (GD_S7 + d2 * GD_S9)));
+    const double cd = 1.0 + d2 * (GD_C2 + d2 * (GD_C4 + d2 * (GD_C6 + d2 * GD_C8)));
+    *sn = c->s * cd + c->c * sd;
+    *cs = c->c * cd - c->s * sd;
+    c->t_last = t;
+    c->s_last = *sn;
+    c->c_last = *cs;
+    return;
   }
   /* Reduce to one cycle before the trigonometry: cheaper range reduction in libm for the
    * large unwrapped phases of long runs, and no loss of digits in 2 pi p. */
@@ -277,7 +294,6 @@ static inline __attribute__((always_inline)) void te_sincos(const gd_model *m, d
   c->s = sin(arg);
   c->c = cos(arg);
   c->t = t;
-  c->valid = 1;
   c->t_last = t;
   c->s_last = c->s;
   c->c_last = c->c;
@@ -292,7 +308,7 @@ static inline void model_kinematics(const gd_model *m, double t, const double *y
     double sn, cs;
     te_sincos(m, t, q->phase, &sn, &cs);
     q->te = m->params.te_amplitude * sn;
-    q->te_rate = m->params.te_amplitude * GD_TWO_PI * m->mesh_freq * cs;
+    q->te_rate = m->te_rate_amp * cs;
   } else {
     q->te = 0.0;
     q->te_rate = 0.0;
@@ -305,15 +321,7 @@ static inline void model_kinematics(const gd_model *m, double t, const double *y
  * breakpoints), GD_PHASE_WINDOW_GUARD inside each end, so that every stage sees the
  * segment's side of a jump. */
 static inline double model_window_phase(const gd_model *m, double phase) {
-  if (!(m->win_lo < m->win_hi)) {
-    return phase;
-  }
-  const double lo = m->win_lo + GD_PHASE_WINDOW_GUARD;
-  const double hi = m->win_hi - GD_PHASE_WINDOW_GUARD;
-  if (lo >= hi) {
-    return 0.5 * (m->win_lo + m->win_hi);
-  }
-  return phase < lo ? lo : (phase > hi ? hi : phase);
+  return phase < m->win_clo ? m->win_clo : (phase > m->win_chi ? m->win_chi : phase);
 }
 
 static inline void model_mesh_coeffs(const gd_model *m, gd_kin *q) {
@@ -321,7 +329,7 @@ static inline void model_mesh_coeffs(const gd_model *m, gd_kin *q) {
   q->pk = p;
   q->k = m->win_linear ? m->win_ka + m->win_slope * (p - m->win_pa)
                        : gd_stiffness_eval(m->stiffness, p);
-  q->c = m->proportional ? m->damping_per_k * q->k : m->damping_const;
+  q->c = m->c_per_k * q->k + m->c_fixed; /* exact: one of the two terms is 0 */
 }
 
 void gd_model_common_kin(const gd_model *m, double t, const double *y, double *phase,
@@ -513,6 +521,15 @@ void gd_model_set_phase_window(gd_model *m, double lo, double hi) {
   m->win_linear = 0;
   const double a = lo + GD_PHASE_WINDOW_GUARD;
   const double b = hi - GD_PHASE_WINDOW_GUARD;
+  if (!(lo < hi)) { /* no window */
+    m->win_clo = -INFINITY;
+    m->win_chi = INFINITY;
+  } else if (a >= b) { /* narrower than the guards: its middle */
+    m->win_clo = m->win_chi = 0.5 * (lo + hi);
+  } else {
+    m->win_clo = a;
+    m->win_chi = b;
+  }
   if (a < b && gd_stiffness_linear_between_breakpoints(m->stiffness)) {
     /* k is a line on the segment (the window lies between breakpoints): interpolate it
      * from its ends, no model call per stage */

@@ -8,9 +8,8 @@
 /* sin/cos of the TE phase: an exact libm value at a base time, reused by a short Taylor
  * step for nearby times (the stages of one or two steps), see model.c. */
 typedef struct {
-  double t;    /* base time, s */
+  double t;    /* base time, s; NaN: invalid (with t_last NaN) */
   double s, c; /* sin, cos of the TE argument at t */
-  int valid;
   double t_last, s_last, c_last; /* the last value served (stage 7, events, observer and
                                     the next step's FSAL share a time) */
 } gd_te_cache;
@@ -54,11 +53,18 @@ struct gd_model {
   double damping_per_k;          /* proportional: c = damping_per_k * k(p), s */
   double damping_const;          /* constant law: c, N s/m */
   int proportional;              /* 1 for the proportional law */
+  double c_per_k, c_fixed;       /* c = c_per_k k + c_fixed: (damping_per_k, 0) proportional,
+                                    (0, damping_const) constant; no branch per stage */
   /* operating point */
   double speed;                  /* pinion speed, rad/s */
   double mesh_freq;              /* Hz */
+  double mesh_omega;             /* 2π f_m, rad/s */
+  double te_rate_amp;            /* A 2π f_m: TE rate amplitude, m/s */
   double phase0;                 /* mesh phase at t = 0 */
   double win_lo, win_hi;         /* stiffness phase window (lo < hi), or lo >= hi: none */
+  double win_clo, win_chi;       /* where phases are clamped to: the window GD_PHASE_WINDOW_
+                                    GUARD inside its ends, its middle if narrower, ±inf if
+                                    none (model_window_phase) */
   int win_linear;                /* k is the line k_a + k_slope (p - p_a) in the window */
   double win_pa, win_ka, win_slope;
   gd_te_cache *te;               /* mutable cache of sin/cos of the TE phase (owned) */
