@@ -37,12 +37,8 @@ void gd_outdir_destroy(gd_outdir **od);
  *  increasing speed, then down rows in decreasing speed (the order they were run). */
 gd_status gd_write_sweep_csv(const char *path, const gd_sweep_result *r, gd_error *err);
 
-/** stiffness.csv: mesh_phase,stiffness_N_per_m,pairs_in_contact — n points over [0, 1)
- *  (a valid table_file). */
-gd_status gd_write_stiffness_csv(const char *path, const gd_stiffness *s, size_t n,
-                                 gd_error *err);
-
-/** stiffness.csv with the tooth-mechanics columns (docs/output.md): mesh_phase,
+/** stiffness.csv (a valid table_file: n points over [0, 1)) with the tooth-mechanics
+ *  columns (docs/output.md): mesh_phase,
  *  stiffness_N_per_m (the model s), pairs_in_contact, loaded_ste_um, load_share_1..m
  *  (m = max(3, most pairs in contact), pair 1 the newest), secant_stiffness_N_per_m,
  *  tangent_stiffness_N_per_m, {pinion,gear}_{bending,foundation,contact,body}_um,

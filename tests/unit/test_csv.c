@@ -259,16 +259,18 @@ static void test_stiffness_csv(void **state) {
   char path[700];
   snprintf(path, sizeof path, "%s/stiffness.csv", g_root);
   enum { N = 64 };
-  assert_int_equal(gd_write_stiffness_csv(path, s, N, &err), GD_OK);
+  /* without load-sharing states: the model's k and pairs, the tooth columns nan */
+  assert_int_equal(gd_write_stiffness_tooth_csv(path, s, N, NULL, &err), GD_OK);
   char *text = slurp(path);
   assert_non_null(text);
-  const char *header = "mesh_phase,stiffness_N_per_m,pairs_in_contact\n";
+  const char *header = "mesh_phase,stiffness_N_per_m,pairs_in_contact,loaded_ste_um,";
   assert_memory_equal(text, header, strlen(header));
-  char *row = text + strlen(header);
+  char *row = strchr(text, '\n') + 1;
   for (int i = 0; i < N; ++i) {
     double p, k;
     int pairs;
-    assert_int_equal(sscanf(row, "%lf,%lf,%d", &p, &k, &pairs), 3);
+    assert_int_equal(sscanf(row, "%lf,%lf,%d,nan,", &p, &k, &pairs), 3);
+    assert_non_null(strstr(row, ",nan,")); /* no states: nan tooth columns */
     assert_true(fabs(p - (double)i / N) <= 1e-12); /* p_i = i/n */
     assert_rel(k, gd_stiffness_eval(s, (double)i / N));
     assert_int_equal(pairs, gd_stiffness_pairs_in_contact(s, (double)i / N));
@@ -278,7 +280,7 @@ static void test_stiffness_csv(void **state) {
   }
   assert_string_equal(row, "");
   free(text);
-  assert_int_equal(gd_write_stiffness_csv(path, s, 1, &err), GD_EINVAL);
+  assert_int_equal(gd_write_stiffness_tooth_csv(path, s, 1, NULL, &err), GD_EINVAL);
   gd_stiffness_destroy(&s);
   gd_pair_destroy(&pair);
 }
