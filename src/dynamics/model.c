@@ -361,41 +361,37 @@ static double model_force_load_dependent(const gd_model *m, const gd_kin *q) {
   }
 }
 
-static int model_rhs(double t, const double *y, double *dydt, void *ctx) {
-  const gd_model *m = ctx;
+/* The lumped rhs; `plain` (a constant in each caller, so the branches fold away): no
+ * friction and a force linear in x — the same arithmetic without the general form's
+ * branches and friction result. */
+static inline __attribute__((always_inline)) int
+model_rhs_impl(double t, const double *y, double *dydt, const gd_model *m, int plain) {
   gd_kin q;
   model_kinematics(m, t, y, &q);
   double f = 0.0;
   if (m->contact != GD_CONTACT_LOSS) {
     model_mesh_coeffs(m, &q);
-    f = m->load_dependent ? model_force_load_dependent(m, &q)
-                          : gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
+    f = (!plain && m->load_dependent)
+            ? model_force_load_dependent(m, &q)
+            : gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
   }
   dydt[0] = y[2];
   dydt[1] = y[3];
   gd_friction_eval_result fr = {0.0, 0.0, 0.0, 0};
-  if (m->friction != NULL && f > 0.0) {
+  const int friction = !plain && m->friction != NULL;
+  if (friction && f > 0.0) {
     gd_friction_eval(m->friction, q.pk, m->speed, f, &fr);
   }
-  gd_model_accelerations(m, f, m->friction != NULL, fr.moment1, fr.moment2, dydt);
+  gd_model_accelerations(m, f, friction, fr.moment1, fr.moment2, dydt);
   return 0;
 }
 
-/* model_rhs for the plain lumped model (no friction, force linear in x): the same arithmetic
- * without the branches and the friction result of the general form. */
+static int model_rhs(double t, const double *y, double *dydt, void *ctx) {
+  return model_rhs_impl(t, y, dydt, ctx, 0);
+}
+
 static int model_rhs_plain(double t, const double *y, double *dydt, void *ctx) {
-  const gd_model *m = ctx;
-  gd_kin q;
-  model_kinematics(m, t, y, &q);
-  double f = 0.0;
-  if (m->contact != GD_CONTACT_LOSS) {
-    model_mesh_coeffs(m, &q);
-    f = gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
-  }
-  dydt[0] = y[2];
-  dydt[1] = y[3];
-  gd_model_accelerations(m, f, 0, 0.0, 0.0, dydt);
-  return 0;
+  return model_rhs_impl(t, y, dydt, ctx, 1);
 }
 
 static int model_events(double t, const double *y, double *g, void *ctx) {
