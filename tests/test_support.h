@@ -17,6 +17,8 @@
 
 #define GD_TEST_PI 3.14159265358979323846
 #define GD_TEST_RPM (2.0 * GD_TEST_PI / 60.0) /* rad/s per rpm */
+#define GD_TEST_DEG (GD_TEST_PI / 180.0)     /* rad per degree */
+#define GD_TEST_MM 1e-3                      /* m per mm */
 /* Default engagement ramp of the iso6336 model (docs/stiffness.md). */
 #define GD_TEST_RAMP 0.1
 

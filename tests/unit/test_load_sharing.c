@@ -26,7 +26,7 @@
 
 #include "geardyn/gd_stiffness.h"
 #include "geardyn/gd_tooth.h"
-#include "test_tooth_pairs.h"
+#include "test_support.h"
 
 static void assert_rel(double got, double want, double rel) {
   if (!(fabs(got - want) <= rel * fabs(want))) {
@@ -61,7 +61,7 @@ static void release(fixture *fx) {
 
 static void test_equilibrium_and_parts(void **state) {
   (void)state;
-  gd_pair_params pp[2] = {gd_test_table1(), gd_test_hcr()};
+  gd_pair_params pp[2] = {gd_test_paper_pair(), gd_test_hcr_pair()};
   for (int c = 0; c < 2; ++c) {
     fixture fx = make(pp[c], GD_HERTZ_PALMGREN);
     const double eps = gd_pair_get_geom(fx.pair)->contact_ratio;
@@ -95,7 +95,7 @@ static void test_equilibrium_and_parts(void **state) {
 
 static void test_symmetric_pairs(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_table1();
+  gd_pair_params pp = gd_test_paper_pair();
   pp.gear[GD_PINION].teeth = 50;
   pp.gear[GD_GEAR].teeth = 50;
   fixture fx = make(pp, GD_HERTZ_PALMGREN);
@@ -113,7 +113,7 @@ static void test_symmetric_pairs(void **state) {
 
 static void test_separation(void **state) {
   (void)state;
-  fixture fx = make(gd_test_table1(), GD_HERTZ_PALMGREN);
+  fixture fx = make(gd_test_paper_pair(), GD_HERTZ_PALMGREN);
   gd_error err = {0};
   gd_mesh_state s0, s1, s2;
   const double p = 0.375;
@@ -138,7 +138,7 @@ static void test_separation(void **state) {
 static void test_tangent_secant(void **state) {
   (void)state;
   for (int law = 0; law < 2; ++law) {
-    fixture fx = make(gd_test_table1(), law == 0 ? GD_HERTZ_PALMGREN : GD_HERTZ_LINEAR);
+    fixture fx = make(gd_test_paper_pair(), law == 0 ? GD_HERTZ_PALMGREN : GD_HERTZ_LINEAR);
     gd_error err = {0};
     for (int i = 0; i < 8; ++i) {
       const double p = (i + 0.25) / 8.0, h = 1e-4 * fx.force;
@@ -165,7 +165,7 @@ static double k_no_body(const gd_mesh_state *s, double force) {
 static void test_iso_plausibility(void **state) {
   (void)state;
   for (int law = 0; law < 2; ++law) {
-    fixture fx = make(gd_test_table1(), law == 0 ? GD_HERTZ_PALMGREN : GD_HERTZ_LINEAR);
+    fixture fx = make(gd_test_paper_pair(), law == 0 ? GD_HERTZ_PALMGREN : GD_HERTZ_LINEAR);
     gd_error err = {0};
     gd_iso6336 iso;
     assert_int_equal(gd_iso6336_compute(fx.pair, &iso, &err), GD_OK);
@@ -203,7 +203,7 @@ static void test_mesh_errors(void **state) {
   assert_int_equal(gd_mesh_create(NULL, NULL, &m, &err), GD_EINVAL);
   assert_null(m);
   /* defaults (NULL options) work and give the Palmgren law */
-  gd_pair_params pp = gd_test_table1();
+  gd_pair_params pp = gd_test_paper_pair();
   gd_pair *pair = NULL;
   assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
   assert_int_equal(gd_mesh_create(pair, NULL, &m, &err), GD_OK);

@@ -30,7 +30,7 @@
 #include "geardyn/gd_stiffness.h"
 #include "geardyn/gd_strength.h"
 #include "geardyn/gd_tooth.h"
-#include "test_tooth_pairs.h"
+#include "test_support.h"
 
 #define UM 1e-6
 #define TORQUE 500.0 /* N·m on the pinion */
@@ -113,7 +113,7 @@ static void test_relief_shape(void **state) {
 /* Separations of the pairs from the geometry alone. */
 static void test_separations_geometry(void **state) {
   (void)state;
-  fixture fx = make(gd_test_table1());
+  fixture fx = make(gd_test_paper_pair());
   const gd_pair_geom *g = gd_pair_get_geom(fx.pair);
   const double ca = 10 * UM, l = 2e-3, l_gear = 10e-3;
   gd_mesh_mods m = {0};
@@ -154,7 +154,7 @@ static void test_separations_geometry(void **state) {
 /* Tip relief lowers the share of the pair at a tip; single contact keeps share 1. */
 static void test_relief_lowers_tip_share(void **state) {
   (void)state;
-  gd_pair_params pps[2] = {gd_test_table1(), gd_test_hcr()};
+  gd_pair_params pps[2] = {gd_test_paper_pair(), gd_test_hcr_pair()};
   for (int c = 0; c < 2; ++c) {
     fixture fx = make(pps[c]);
     const double f = fx.eps - floor(fx.eps);
@@ -191,7 +191,7 @@ static void test_relief_lowers_tip_share(void **state) {
  * common offset of all teeth changes no load, only the STE. */
 static void test_pitch_errors(void **state) {
   (void)state;
-  fixture fx = make(gd_test_table1());
+  fixture fx = make(gd_test_paper_pair());
   enum { Z1 = 49, Z2 = 51 };
   double ep[Z1] = {0}, eg[Z2] = {0}, all[Z1];
   const double p = 0.3; /* double contact: pair 0 = pinion tooth 0 at cycle 0 */
@@ -235,7 +235,7 @@ static void test_pitch_errors(void **state) {
 /* Over one revolution only the positions where the erroneous tooth is in contact change. */
 static void test_revolution(void **state) {
   (void)state;
-  fixture fx = make(gd_test_table1());
+  fixture fx = make(gd_test_paper_pair());
   enum { Z1 = 49, PER = 8 };
   assert_int_equal(gd_mesh_hunting_cycles(fx.mesh), 49 * 51);
   static gd_mesh_state rev0[Z1 * PER], rev[Z1 * PER];
@@ -266,7 +266,7 @@ static void test_revolution(void **state) {
 static void test_pe_model_secant(void **state) {
   (void)state;
   for (int c = 0; c < 2; ++c) {
-    fixture fx = make(gd_test_table1());
+    fixture fx = make(gd_test_paper_pair());
     gd_mesh_mods m = {0};
     if (c == 1) {
       m.gear[GD_PINION].tip_relief = 10 * UM;
@@ -303,7 +303,7 @@ static void test_pe_model_secant(void **state) {
  * contact; zero outside the engagement. */
 static void test_track_root_stress(void **state) {
   (void)state;
-  fixture fx = make(gd_test_table1());
+  fixture fx = make(gd_test_paper_pair());
   enum { N = 801 };
   double s[N];
   gd_track_point tp[N];
@@ -349,7 +349,7 @@ static void test_track_root_stress(void **state) {
 
 static void test_mods_errors(void **state) {
   (void)state;
-  fixture fx = make(gd_test_table1());
+  fixture fx = make(gd_test_paper_pair());
   gd_error err = {0};
   double ep[3] = {0};
   gd_mesh_mods m = {0};

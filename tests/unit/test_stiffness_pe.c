@@ -22,7 +22,7 @@
 #include "geardyn/gd_config.h"
 #include "geardyn/gd_stiffness.h"
 #include "geardyn/gd_tooth.h"
-#include "test_tooth_pairs.h"
+#include "test_support.h"
 
 static void assert_rel(double got, double want, double rel) {
   if (!(fabs(got - want) <= rel * fabs(want))) {
@@ -42,7 +42,7 @@ static gd_stiffness *make_model(const gd_pair *pair, double torque) {
 
 static void test_model_matches_load_sharing(void **state) {
   (void)state;
-  gd_pair_params pp[2] = {gd_test_table1(), gd_test_hcr()};
+  gd_pair_params pp[2] = {gd_test_paper_pair(), gd_test_hcr_pair()};
   for (int c = 0; c < 2; ++c) {
     gd_pair *pair = NULL;
     gd_error err = {0};
@@ -94,7 +94,7 @@ static void test_model_matches_load_sharing(void **state) {
 
 static void test_model_errors(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_table1();
+  gd_pair_params pp = gd_test_paper_pair();
   gd_pair *pair = NULL;
   gd_error err = {0};
   assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
@@ -110,7 +110,7 @@ static void test_model_errors(void **state) {
 
 static void test_kz_tables(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_table1();
+  gd_pair_params pp = gd_test_paper_pair();
   gd_pair *pair = NULL;
   gd_error err = {0};
   assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);

@@ -23,7 +23,7 @@
 #include "geardyn/gd_stiffness.h"
 #include "geardyn/gd_tooth.h"
 #include "stiffness/stiffness_impl.h" /* gd_stiffness_pair_stiffness */
-#include "test_tooth_pairs.h"
+#include "test_support.h"
 
 static void assert_rel(double got, double want, double rel) {
   if (!(fabs(got - want) <= rel * fabs(want))) {
@@ -38,7 +38,7 @@ static void assert_rel(double got, double want, double rel) {
 
 static void test_sum_and_shares(void **state) {
   (void)state;
-  gd_pair_params pp[2] = {gd_test_table1(), gd_test_hcr()};
+  gd_pair_params pp[2] = {gd_test_paper_pair(), gd_test_hcr_pair()};
   for (int c = 0; c < 2; ++c) {
     gd_pair *pair = NULL;
     gd_error err = {0};
@@ -87,7 +87,7 @@ static void test_sum_and_shares(void **state) {
 
 static void test_per_pair_model(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_table1();
+  gd_pair_params pp = gd_test_paper_pair();
   gd_pair *pair = NULL;
   gd_error err = {0};
   assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);

@@ -28,7 +28,7 @@
 #include <stdlib.h>
 
 #include "geardyn/gd_tooth.h"
-#include "test_tooth_pairs.h"
+#include "test_support.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -41,15 +41,15 @@ static void assert_rel(double got, double want, double rel) {
 static void test_palmgren(void **state) {
   (void)state;
   const double e = 206e9, nu = 0.3;
-  const double d = gd_hertz_approach(GD_HERTZ_PALMGREN, 1000.0, 10.0 * GD_T_MM, e, nu);
+  const double d = gd_hertz_approach(GD_HERTZ_PALMGREN, 1000.0, 10.0 * GD_TEST_MM, e, nu);
   assert_rel(d, 3.0502204e-6, 1e-6);
   /* exponent 0.9 in the load, −0.8 in the length */
-  assert_rel(gd_hertz_approach(GD_HERTZ_PALMGREN, 2000.0, 10.0 * GD_T_MM, e, nu) / d, pow(2.0, 0.9),
+  assert_rel(gd_hertz_approach(GD_HERTZ_PALMGREN, 2000.0, 10.0 * GD_TEST_MM, e, nu) / d, pow(2.0, 0.9),
              1e-12);
-  assert_rel(gd_hertz_approach(GD_HERTZ_PALMGREN, 1000.0, 20.0 * GD_T_MM, e, nu) / d,
+  assert_rel(gd_hertz_approach(GD_HERTZ_PALMGREN, 1000.0, 20.0 * GD_TEST_MM, e, nu) / d,
              pow(2.0, -0.8), 1e-12);
   /* stiffer material: δ ∝ (1/E')^0.9 */
-  assert_rel(gd_hertz_approach(GD_HERTZ_PALMGREN, 1000.0, 10.0 * GD_T_MM, 2.0 * e, nu) / d,
+  assert_rel(gd_hertz_approach(GD_HERTZ_PALMGREN, 1000.0, 10.0 * GD_TEST_MM, 2.0 * e, nu) / d,
              pow(2.0, -0.9), 1e-12);
   /* compliance = derivative (central difference, h = 1e-4 Q: error ~1e-9) */
   const double h = 0.1;
@@ -62,7 +62,7 @@ static void test_palmgren(void **state) {
 
 static void test_yang_lin(void **state) {
   (void)state;
-  const double e = 206e9, nu = 0.3, len = 15.0 * GD_T_MM;
+  const double e = 206e9, nu = 0.3, len = 15.0 * GD_TEST_MM;
   const double k = PI * e * len / (4.0 * (1.0 - nu * nu)); /* 2.6670e9 N/m */
   assert_rel(k, 2.667e9, 1e-3);
   assert_rel(gd_hertz_approach(GD_HERTZ_LINEAR, 5000.0, len, e, nu), 5000.0 / k, 1e-14);
@@ -72,7 +72,7 @@ static void test_yang_lin(void **state) {
 static void test_foundation_closed_forms(void **state) {
   (void)state;
   int ok = 0;
-  const double am = 20.0 * GD_T_DEG;
+  const double am = 20.0 * GD_TEST_DEG;
   assert_rel(gd_foundation_sainsot(0.4, 0.05, 4.0, am, 1.0, 1.0, &ok), 6.928060351730, 1e-10);
   assert_int_equal(ok, 1);
   assert_rel(gd_foundation_weber(0.4, am, 1.0, 0.3, 1.0), 2.656217752687, 1e-10);
@@ -101,8 +101,8 @@ static void test_sainsot_vs_weber(void **state) {
     for (size_t b = 0; b < 3; ++b) {
       for (size_t c = 0; c < 3; ++c) {
         for (size_t d = 0; d < 3; ++d) {
-          const double s = gd_foundation_sainsot(us[c], th[b], hf[a], am[d] * GD_T_DEG, 1, 1, NULL);
-          const double w = gd_foundation_weber(us[c], am[d] * GD_T_DEG, 1, nu, 1);
+          const double s = gd_foundation_sainsot(us[c], th[b], hf[a], am[d] * GD_TEST_DEG, 1, 1, NULL);
+          const double w = gd_foundation_weber(us[c], am[d] * GD_TEST_DEG, 1, nu, 1);
           const double t = 2.0 * (1.0 + nu) / (4.0 * PI) * rbrf * rbrf * (hf[a] * hf[a] - 1.0);
           const double ratio = s / (w + t);
           if (!(ratio > 0.95 && ratio < 1.45)) {
@@ -114,7 +114,7 @@ static void test_sainsot_vs_weber(void **state) {
     }
   }
   /* Along the Table-1 pinion flank (h_fi = 4.65, θ_f = 0.0615): 1.17 … 1.20. */
-  gd_pair_params pp = gd_test_table1();
+  gd_pair_params pp = gd_test_paper_pair();
   gd_pair *pair = NULL;
   gd_error err = {0};
   assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
@@ -133,7 +133,7 @@ static void test_sainsot_vs_weber(void **state) {
         gd_foundation_weber(uf_sf, tc.load_angle, pp.material.youngs_modulus, 0.3, pp.face_width);
     const double ratio = (tc.foundation + cb) / (w + cb);
     if (!(ratio > 1.10 && ratio < 1.25)) {
-      fail_msg("r = %.4f mm: Sainsot/(Weber + torsion) = %.4f", r / GD_T_MM, ratio);
+      fail_msg("r = %.4f mm: Sainsot/(Weber + torsion) = %.4f", r / GD_TEST_MM, ratio);
     }
   }
   gd_tooth_form_destroy(&f);
@@ -142,7 +142,7 @@ static void test_sainsot_vs_weber(void **state) {
 
 static void test_body(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_table1();
+  gd_pair_params pp = gd_test_paper_pair();
   gd_pair *pair = NULL;
   gd_error err = {0};
   assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
@@ -150,7 +150,7 @@ static void test_body(void **state) {
   assert_int_equal(gd_tooth_form_create(pair, GD_PINION, &f, &err), GD_OK);
   /* T = 500 N·m: θ = T/(4π G b)(1/r_i² − 1/r_f²), G = 206e9/2.6; δ = r_b θ at F = T/r_b. */
   const double g = 206e9 / 2.6, b = 0.015, ri = 0.020, rf = 0.093;
-  const double rb = 0.098 * cos(20.0 * GD_T_DEG);
+  const double rb = 0.098 * cos(20.0 * GD_TEST_DEG);
   const double theta = 500.0 / (4.0 * PI * g * b) * (1.0 / (ri * ri) - 1.0 / (rf * rf));
   assert_rel(gd_tooth_body_compliance(f) * 500.0 / rb, rb * theta, 1e-12);
   gd_tooth_form_destroy(&f);
@@ -202,7 +202,7 @@ static void trapezoid(const gd_tooth_form *f, double r, double *bend, double *ar
 
 static void test_integrals(void **state) {
   (void)state;
-  gd_pair_params pp[2] = {gd_test_table1(), gd_test_hcr()};
+  gd_pair_params pp[2] = {gd_test_paper_pair(), gd_test_hcr_pair()};
   for (int c = 0; c < 2; ++c) {
     gd_pair *pair = NULL;
     gd_error err = {0};

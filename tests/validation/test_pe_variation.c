@@ -22,7 +22,7 @@
 #include <math.h>
 
 #include "geardyn/gd_stiffness.h"
-#include "test_tooth_pairs.h"
+#include "test_support.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -59,8 +59,8 @@ static variation measure(gd_pair_params pp, double torque) {
 
 static void test_variation(void **state) {
   (void)state;
-  const variation std = measure(gd_test_table1(), 500.0);
-  const variation hcr = measure(gd_test_hcr(), 500.0);
+  const variation std = measure(gd_test_paper_pair(), 500.0);
+  const variation hcr = measure(gd_test_hcr_pair(), 500.0);
   const double ratio = hcr.pp / std.pp;
   assert_true(ratio > 0.4 && ratio < 0.7);
   assert_true(std.half_pp > 0.13 && std.half_pp < 0.22);
@@ -70,8 +70,8 @@ static void test_variation(void **state) {
   /* over the paper's torque range the picture stays (values printed for docs/stiffness.md) */
   const double torques[] = {100.0, 2000.0};
   for (int i = 0; i < 2; ++i) {
-    const variation a = measure(gd_test_table1(), torques[i]);
-    const variation b = measure(gd_test_hcr(), torques[i]);
+    const variation a = measure(gd_test_paper_pair(), torques[i]);
+    const variation b = measure(gd_test_hcr_pair(), torques[i]);
     assert_true(b.pp < 0.7 * a.pp);
   }
 }
