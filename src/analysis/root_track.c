@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "core/fminmax.h"
 #include "geardyn/gd_friction.h"
 #include "geardyn/gd_root_track.h"
 #include "stiffness/stiffness_impl.h"
@@ -167,7 +168,7 @@ static double evaluation_phase(const gd_root_track *t, double phase, double k) {
 /* σ per unit load of gear i at age a, interpolated in the table. */
 static double unit_stress(const gd_root_track *t, int i, double age) {
   double x = age * t->inv_da;
-  x = fmin(fmax(x, 0.0), (double)(GD_ROOT_TRACK_NODES - 1));
+  x = gd_fmin(gd_fmax(x, 0.0), (double)(GD_ROOT_TRACK_NODES - 1));
   int n = (int)x;
   if (n >= GD_ROOT_TRACK_NODES - 1) {
     n = GD_ROOT_TRACK_NODES - 2;
@@ -204,8 +205,8 @@ void gd_root_track_max(const gd_root_track *t, double phase, double force, doubl
     for (int j = 0; j < n; ++j) {
       const double age = w + (double)j;
       const double load = total > 0.0 ? force * weight[j] / total : force / (double)n;
-      s1 = fmax(s1, load * unit_stress(t, GD_PINION, age));
-      s2 = fmax(s2, load * unit_stress(t, GD_GEAR, age));
+      s1 = gd_fmax(s1, load * unit_stress(t, GD_PINION, age));
+      s2 = gd_fmax(s2, load * unit_stress(t, GD_GEAR, age));
     }
   }
   *sigma_pinion = s1;

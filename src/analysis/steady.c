@@ -6,6 +6,7 @@
  * Recorded quantities are taken on a uniform grid of `samples_per_cycle` dense-output
  * samples per mesh cycle (DTE, time fractions, spectrum) plus every step end (extrema).
  * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "core/fminmax.h"
 #include "analysis/steady_impl.h"
 
 #include <float.h>
@@ -111,15 +112,15 @@ static void refine_extrema(gd_recorder *r, const gd_model_obs *o) {
       r->prev_contact[0] == o->contact && r->prev_contact[1] == o->contact) {
     const double f0 = r->prev_f[0], f1 = r->prev_f[1], f2 = o->force;
     if (f1 >= f0 && f1 >= f2) {
-      r->f_max = fmax(r->f_max, parabola_vertex(f0, f1, f2));
+      r->f_max = gd_fmax(r->f_max, parabola_vertex(f0, f1, f2));
     } else if (f1 <= f0 && f1 <= f2) {
-      r->f_min = fmin(r->f_min, parabola_vertex(f0, f1, f2));
+      r->f_min = gd_fmin(r->f_min, parabola_vertex(f0, f1, f2));
     }
     const double d0 = r->prev_dte[0], d1 = r->prev_dte[1], d2 = o->dte;
     if (d1 >= d0 && d1 >= d2) {
-      r->dte_max = fmax(r->dte_max, parabola_vertex(d0, d1, d2));
+      r->dte_max = gd_fmax(r->dte_max, parabola_vertex(d0, d1, d2));
     } else if (d1 <= d0 && d1 <= d2) {
-      r->dte_min = fmin(r->dte_min, parabola_vertex(d0, d1, d2));
+      r->dte_min = gd_fmin(r->dte_min, parabola_vertex(d0, d1, d2));
     }
   }
   if (r->n_prev == 2) {
@@ -139,18 +140,18 @@ static void refine_extrema(gd_recorder *r, const gd_model_obs *o) {
 /* Extrema of force and DTE over every observed state: uniform samples, step ends and
  * segment starts (the kinks, where sharp extrema sit that no parabola resolves). */
 static void record_extremum(gd_recorder *r, const gd_model_obs *o) {
-  r->f_max = fmax(r->f_max, o->force);
-  r->f_min = fmin(r->f_min, o->force);
-  r->dte_max = fmax(r->dte_max, o->dte);
-  r->dte_min = fmin(r->dte_min, o->dte);
+  r->f_max = gd_fmax(r->f_max, o->force);
+  r->f_min = gd_fmin(r->f_min, o->force);
+  r->dte_max = gd_fmax(r->dte_max, o->dte);
+  r->dte_min = gd_fmin(r->dte_min, o->dte);
   if (r->root != NULL && o->force > 0.0) {
     /* root stress of the working flank at the same states as the force extrema (the
      * tracker resolves an instant exactly at a pair entry / exit to the side of the jump
      * that the force belongs to) */
     double s1, s2;
     gd_root_track_observe(r->root, o, &s1, &s2);
-    r->root_max[0] = fmax(r->root_max[0], s1);
-    r->root_max[1] = fmax(r->root_max[1], s2);
+    r->root_max[0] = gd_fmax(r->root_max[0], s1);
+    r->root_max[1] = gd_fmax(r->root_max[1], s2);
   }
 }
 
@@ -179,7 +180,7 @@ static int steady_observer(const gd_ode *ode, double t_old, double t_new, void *
   gd_model_observe(r->m, t_new, ys, &o);
   if (t_new > r->t_record) {
     record_extremum(r, &o);
-    const double a = fmax(t_old, r->t_record), b = fmin(t_new, r->t_end);
+    const double a = gd_fmax(t_old, r->t_record), b = gd_fmin(t_new, r->t_end);
     if (b > a) {
       if (o.contact == GD_CONTACT_LOSS) {
         r->t_loss += b - a;
@@ -221,7 +222,7 @@ static double next_break_phase(const double *bp, size_t nbp, double phase) {
   const double base = floor(phase);
   const double frac = phase - base;
   /* Relative guard so that a stop placed exactly on a breakpoint is not found again. */
-  const double guard = 8.0 * DBL_EPSILON * fmax(1.0, fabs(phase));
+  const double guard = 8.0 * DBL_EPSILON * gd_fmax(1.0, fabs(phase));
   for (size_t i = 0; i < nbp; ++i) {
     if (bp[i] > frac + guard) {
       return base + bp[i];
