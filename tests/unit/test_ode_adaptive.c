@@ -9,7 +9,6 @@
 #include <cmocka.h>
 #include <math.h>
 
-#include "geardyn/gd_ode.h"
 #include "unit/ode_test_problems.h"
 
 #define PI 3.14159265358979323846
@@ -18,15 +17,11 @@
 /* Harmonic oscillator over 10 periods at rtol: max-norm error at t_end (amplitude 1). */
 static double osc_error(double rtol, double periods, gd_ode_stats *stats) {
   osc_ctx c = {.omega = 1.0};
-  gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.rtol = rtol;
   p.atol = rtol; /* states are O(1) */
-  gd_ode *ode = NULL;
+  gd_ode *ode = osc_start(&c, &p);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
-  const double y0[2] = {1.0, 0.0};
-  assert_int_equal(gd_ode_reset(ode, 0.0, y0), GD_OK);
   const double t_end = periods * TWO_PI;
   assert_int_equal(gd_ode_advance(ode, t_end, NULL, NULL, &err), GD_OK);
   assert_true(gd_ode_time(ode) == t_end);
@@ -105,15 +100,13 @@ static int pulse_rhs(double t, const double *y, double *f, void *ctx) {
 static void test_rejections_keep_state(void **state) {
   (void)state;
   pulse_ctx c = {.amp = 1.0, .tc = 5.0, .w = 1e-2};
-  gd_ode_system sys = {.dim = 2, .rhs = pulse_rhs, .ctx = &c};
+  const gd_ode_system sys = {.dim = 2, .rhs = pulse_rhs, .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.rtol = 1e-9;
   p.atol = 1e-12;
-  gd_ode *ode = NULL;
-  gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
   const double y0[2] = {0.0, 1.0};
-  gd_ode_reset(ode, 0.0, y0);
+  gd_ode *ode = ode_start(&sys, &p, 0.0, y0);
+  gd_error err;
   const double t_end = 10.0;
   assert_int_equal(gd_ode_advance(ode, t_end, NULL, NULL, &err), GD_OK);
   const gd_ode_stats st = gd_ode_get_stats(ode);
@@ -150,16 +143,12 @@ static int rec_first(const gd_ode *ode, double t0, double t1, void *ctx) {
 static void test_step_memory_and_h_init(void **state) {
   (void)state;
   osc_ctx c = {.omega = 1.0};
-  gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.rtol = 1e-8;
   p.h_init = 1e-5;
   p.h_max = 0.05;
-  gd_ode *ode = NULL;
+  gd_ode *ode = osc_start(&c, &p);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
-  const double y0[2] = {1.0, 0.0};
-  gd_ode_reset(ode, 0.0, y0);
   first_step f = {0};
   assert_int_equal(gd_ode_advance(ode, 3.0, rec_first, &f, &err), GD_OK);
   assert_true(f.first == 1e-5); /* the given h_init, exactly */
@@ -168,11 +157,11 @@ static void test_step_memory_and_h_init(void **state) {
   assert_int_equal(gd_ode_advance(ode, 6.0, rec_first, &f, &err), GD_OK);
   assert_true(f.first > 0.01); /* continued with the remembered step (h_max = 0.05) */
   /* reset keeps the step, forget_step drops it */
-  gd_ode_reset(ode, 0.0, y0);
+  gd_ode_reset(ode, 0.0, osc_y0);
   f.n = 0;
   assert_int_equal(gd_ode_advance(ode, 1.0, rec_first, &f, &err), GD_OK);
   assert_true(f.first > 0.01);
-  gd_ode_reset(ode, 0.0, y0);
+  gd_ode_reset(ode, 0.0, osc_y0);
   gd_ode_forget_step(ode);
   f.n = 0;
   assert_int_equal(gd_ode_advance(ode, 1.0, rec_first, &f, &err), GD_OK);
@@ -186,16 +175,12 @@ static void test_step_memory_and_h_init(void **state) {
 static void test_hinit_first_step_accepted(void **state) {
   (void)state;
   osc_ctx c = {.omega = 10.0};
-  gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.rtol = 1e-6;
   p.atol = 1e-6;
   p.max_steps = 1;
-  gd_ode *ode = NULL;
+  gd_ode *ode = osc_start(&c, &p);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
-  const double y0[2] = {1.0, 0.0};
-  gd_ode_reset(ode, 0.0, y0);
   first_step f = {0};
   const gd_status s = gd_ode_advance(ode, 1.0, rec_first, &f, &err);
   assert_int_equal(s, GD_EMAXSTEPS);

@@ -10,7 +10,6 @@
 #include <stdbool.h>
 #include <string.h>
 
-#include "geardyn/gd_ode.h"
 #include "unit/ode_test_problems.h"
 
 #define PI 3.14159265358979323846
@@ -65,23 +64,29 @@ static int ball_on_event(size_t i, int dir, double t, double *y, void *ctx) {
   return 0;
 }
 
+/* The ball dropped from DROP_HEIGHT at rest at t = 0 (params NULL = defaults). */
+static gd_ode *ball_start(ball_ctx *c, const gd_ode_params *params) {
+  const gd_ode_system sys = {.dim = 2,
+                             .n_events = 1,
+                             .rhs = ball_rhs,
+                             .events = ball_g,
+                             .on_event = ball_on_event,
+                             .ctx = c};
+  const double y0[2] = {DROP_HEIGHT, 0.0};
+  return ode_start(&sys, params, 0.0, y0);
+}
+
+/* First impact t1 = sqrt(2H/g). */
+static double ball_first_impact(void) { return sqrt(2.0 * DROP_HEIGHT / GRAVITY); }
+
 static void run_ball(double h_max, double rtol) {
   ball_ctx c = {0};
-  gd_ode_system sys = {.dim = 2,
-                       .n_events = 1,
-                       .rhs = ball_rhs,
-                       .events = ball_g,
-                       .on_event = ball_on_event,
-                       .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.h_max = h_max;
   p.rtol = rtol;
-  gd_ode *ode = NULL;
+  gd_ode *ode = ball_start(&c, &p);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
-  const double y0[2] = {DROP_HEIGHT, 0.0};
-  gd_ode_reset(ode, 0.0, y0);
-  const double t1 = sqrt(2.0 * DROP_HEIGHT / GRAVITY);
+  const double t1 = ball_first_impact();
   const int nb = 10;
   double tk[10], sum = 0.0, ek = 1.0;
   for (int k = 0; k < nb; ++k) {
@@ -133,14 +138,6 @@ typedef struct {
   double dense_err;
 } osc_ev_ctx;
 
-static int osc2_rhs(double t, const double *y, double *f, void *ctx) {
-  (void)t;
-  (void)ctx;
-  f[0] = y[1];
-  f[1] = -y[0];
-  return 0;
-}
-
 static int osc2_g(double t, const double *y, double *g, void *ctx) {
   (void)t;
   (void)ctx;
@@ -172,24 +169,27 @@ static int osc2_observer(const gd_ode *ode, double t0, double t1, void *ctx) {
   return 0;
 }
 
+/* The oscillator x = cos t with two switching functions g (logged by osc2_on_event). */
+static gd_ode *osc2_start(osc_ev_ctx *c, int (*g)(double, const double *, double *, void *),
+                          const gd_ode_params *params) {
+  const gd_ode_system sys = {.dim = 2,
+                             .n_events = 2,
+                             .rhs = osc_unit_rhs,
+                             .events = g,
+                             .on_event = osc2_on_event,
+                             .ctx = c};
+  return ode_start(&sys, params, 0.0, osc_y0);
+}
+
 static void test_oscillator_zeros(void **state) {
   (void)state;
   osc_ev_ctx c = {.contiguous = true};
-  gd_ode_system sys = {.dim = 2,
-                       .n_events = 2,
-                       .rhs = osc2_rhs,
-                       .events = osc2_g,
-                       .on_event = osc2_on_event,
-                       .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.rtol = 1e-12;
   p.atol = 1e-14;
   p.event_tol = 1e-10; /* s */
-  gd_ode *ode = NULL;
+  gd_ode *ode = osc2_start(&c, osc2_g, &p);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
-  const double y0[2] = {1.0, 0.0};
-  gd_ode_reset(ode, 0.0, y0);
   const double t_end = 10.25 * PI; /* roots at π/2, π, ..., 10π: 20 events */
   assert_int_equal(gd_ode_advance(ode, t_end, osc2_observer, &c, &err), GD_OK);
   assert_int_equal(c.log.n, 20);
@@ -245,17 +245,15 @@ static int ramp_on_event(size_t i, int dir, double t, double *y, void *ctx) {
 static void test_earliest_first(void **state) {
   (void)state;
   ev_log log = {0};
-  gd_ode_system sys = {.dim = 1,
-                       .n_events = 4,
-                       .rhs = ramp_rhs,
-                       .events = ramp_g,
-                       .on_event = ramp_on_event,
-                       .ctx = &log};
-  gd_ode *ode = NULL;
-  gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
+  const gd_ode_system sys = {.dim = 1,
+                             .n_events = 4,
+                             .rhs = ramp_rhs,
+                             .events = ramp_g,
+                             .on_event = ramp_on_event,
+                             .ctx = &log};
   const double y0 = 0.0;
-  gd_ode_reset(ode, 0.0, &y0);
+  gd_ode *ode = ode_start(&sys, NULL, 0.0, &y0);
+  gd_error err;
   assert_int_equal(gd_ode_advance(ode, 100.0, NULL, NULL, &err), GD_OK);
   assert_int_equal(log.n, 3);
   assert_int_equal(log.idx[0], 1);
@@ -309,17 +307,15 @@ static int thermo_on_event(size_t i, int dir, double t, double *y, void *ctx) {
 static void test_mode_switch(void **state) {
   (void)state;
   thermo_ctx c = {.heating = 1};
-  gd_ode_system sys = {.dim = 1,
-                       .n_events = 1,
-                       .rhs = thermo_rhs,
-                       .events = thermo_g,
-                       .on_event = thermo_on_event,
-                       .ctx = &c};
-  gd_ode *ode = NULL;
-  gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
+  const gd_ode_system sys = {.dim = 1,
+                             .n_events = 1,
+                             .rhs = thermo_rhs,
+                             .events = thermo_g,
+                             .on_event = thermo_on_event,
+                             .ctx = &c};
   const double y0 = 0.5;
-  gd_ode_reset(ode, 0.0, &y0);
+  gd_ode *ode = ode_start(&sys, NULL, 0.0, &y0);
+  gd_error err;
   assert_int_equal(gd_ode_advance(ode, 10.25, NULL, NULL, &err), GD_OK);
   assert_int_equal(c.log.n, 10);
   for (size_t k = 0; k < c.log.n; ++k) {
@@ -345,19 +341,10 @@ static int dup_g(double t, const double *y, double *g, void *ctx) {
 static void test_simultaneous_events(void **state) {
   (void)state;
   osc_ev_ctx c = {.contiguous = true};
-  gd_ode_system sys = {.dim = 2,
-                       .n_events = 2,
-                       .rhs = osc2_rhs,
-                       .events = dup_g,
-                       .on_event = osc2_on_event,
-                       .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.rtol = 1e-10;
-  gd_ode *ode = NULL;
+  gd_ode *ode = osc2_start(&c, dup_g, &p);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
-  const double y0[2] = {1.0, 0.0};
-  gd_ode_reset(ode, 0.0, y0);
   assert_int_equal(gd_ode_advance(ode, 3.0 * PI, osc2_observer, &c, &err), GD_OK);
   assert_int_equal(c.log.n, 6); /* π/2, 3π/2, 5π/2, twice each */
   for (size_t k = 0; k < 3; ++k) {
@@ -385,18 +372,9 @@ static int stop_at_first_cut(const gd_ode *ode, double t0, double t1, void *ctx)
 static void test_observer_stop_at_event(void **state) {
   (void)state;
   ball_ctx c = {0};
-  gd_ode_system sys = {.dim = 2,
-                       .n_events = 1,
-                       .rhs = ball_rhs,
-                       .events = ball_g,
-                       .on_event = ball_on_event,
-                       .ctx = &c};
-  gd_ode *ode = NULL;
+  gd_ode *ode = ball_start(&c, NULL);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
-  const double y0[2] = {DROP_HEIGHT, 0.0};
-  gd_ode_reset(ode, 0.0, y0);
-  double t1 = sqrt(2.0 * DROP_HEIGHT / GRAVITY);
+  double t1 = ball_first_impact();
   assert_int_equal(gd_ode_advance(ode, 5.0, stop_at_first_cut, &t1, &err), GD_OK);
   assert_true(fabs(gd_ode_time(ode) - t1) <= 1e-9);
   assert_int_equal(c.log.n, 1);
@@ -423,14 +401,12 @@ static int slide_rhs(double t, const double *y, double *f, void *ctx) {
 
 static void test_sliding_mode_bounded(void **state) {
   (void)state;
-  gd_ode_system sys = {.dim = 1, .n_events = 1, .rhs = slide_rhs, .events = ball_g};
+  const gd_ode_system sys = {.dim = 1, .n_events = 1, .rhs = slide_rhs, .events = ball_g};
   gd_ode_params p = gd_ode_params_default();
   p.max_steps = 2000;
-  gd_ode *ode = NULL;
-  gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
   const double y0 = 0.5;
-  gd_ode_reset(ode, 0.0, &y0);
+  gd_ode *ode = ode_start(&sys, &p, 0.0, &y0);
+  gd_error err;
   assert_int_equal(gd_ode_advance(ode, 2.0, NULL, NULL, &err), GD_ESTEP);
   assert_non_null(strstr(err.message, "chatter"));
   assert_true(fabs(gd_ode_time(ode) - 0.5) <= 1e-6);

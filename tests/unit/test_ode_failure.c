@@ -10,7 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "geardyn/gd_ode.h"
 #include "unit/ode_test_problems.h"
 
 /* y' = y², y(0) = 1: y = 1/(1 − t) blows up at t = 1. */
@@ -30,12 +29,10 @@ static double message_time(const char *msg) {
 
 static void test_blowup(void **state) {
   (void)state;
-  gd_ode_system sys = {.dim = 1, .rhs = blowup_rhs};
-  gd_ode *ode = NULL;
-  gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
+  const gd_ode_system sys = {.dim = 1, .rhs = blowup_rhs};
   const double y0 = 1.0;
-  gd_ode_reset(ode, 0.0, &y0);
+  gd_ode *ode = ode_start(&sys, NULL, 0.0, &y0);
+  gd_error err;
   gd_error_clear(&err);
   const gd_status s = gd_ode_advance(ode, 2.0, NULL, NULL, &err);
   print_message("blow-up: %s: %s (%lu steps, %lu rejected)\n", gd_status_name(s), err.message,
@@ -63,12 +60,10 @@ static int failing_rhs(double t, const double *y, double *f, void *ctx) {
 
 static void test_rhs_failure(void **state) {
   (void)state;
-  gd_ode_system sys = {.dim = 1, .rhs = failing_rhs};
-  gd_ode *ode = NULL;
-  gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
+  const gd_ode_system sys = {.dim = 1, .rhs = failing_rhs};
   const double y0 = 0.0;
-  gd_ode_reset(ode, 0.0, &y0);
+  gd_ode *ode = ode_start(&sys, NULL, 0.0, &y0);
+  gd_error err;
   const gd_status s = gd_ode_advance(ode, 1.0, NULL, NULL, &err);
   assert_int_equal(s, GD_ERHS);
   assert_non_null(strstr(err.message, "returned 7"));
@@ -80,14 +75,10 @@ static void test_rhs_failure(void **state) {
 static void test_max_steps(void **state) {
   (void)state;
   osc_ctx c = {.omega = 1.0};
-  gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.max_steps = 20;
-  gd_ode *ode = NULL;
+  gd_ode *ode = osc_start(&c, &p);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
-  const double y0[2] = {1.0, 0.0};
-  gd_ode_reset(ode, 0.0, y0);
   assert_int_equal(gd_ode_advance(ode, 100.0, NULL, NULL, &err), GD_EMAXSTEPS);
   assert_non_null(strstr(err.message, "state = ["));
   assert_int_equal(gd_ode_get_stats(ode).steps_accepted + gd_ode_get_stats(ode).steps_rejected,
@@ -110,12 +101,10 @@ static int nan_rhs(double t, const double *y, double *f, void *ctx) {
 
 static void test_nan(void **state) {
   (void)state;
-  gd_ode_system sys = {.dim = 1, .rhs = nan_rhs};
-  gd_ode *ode = NULL;
-  gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
+  const gd_ode_system sys = {.dim = 1, .rhs = nan_rhs};
   const double y0 = 0.0;
-  gd_ode_reset(ode, 0.0, &y0);
+  gd_ode *ode = ode_start(&sys, NULL, 0.0, &y0);
+  gd_error err;
   const gd_status s = gd_ode_advance(ode, 5.0, NULL, NULL, &err);
   print_message("NaN: %s: %s\n", gd_status_name(s), err.message);
   assert_int_equal(s, GD_ENAN);

@@ -59,6 +59,48 @@ static void fixed_step(fixed *f, double t, double h, bool dense) {
   f->k[f->type->stages - 1] = tmp;
 }
 
+/* n equal steps from (0, y0) to t_end. With mid_exact, also the dense output at each
+ * mid-step: returns its largest error in the first component against mid_exact (else 0). */
+static double fixed_run(fixed *f, gd_ode_system sys, const double *y0, double t_end, unsigned n,
+                        double (*mid_exact)(double t)) {
+  fixed_init(f, sys, 0.0, y0);
+  const double h = t_end / n;
+  double emax = 0.0;
+  for (unsigned i = 0; i < n; ++i) {
+    fixed_step(f, i * h, h, mid_exact != NULL);
+    if (mid_exact != NULL) {
+      double ym[MAXDIM];
+      f->type->dense_eval(sys.dim, f->cont, 0.5, ym);
+      emax = fmax(emax, fabs(ym[0] - mid_exact((i + 0.5) * h)));
+    }
+  }
+  return emax;
+}
+
+/* One step of size h from the oscillator's (ω = 1) exact state at t0, returned in y0. */
+static void fixed_osc_step(fixed *f, osc_ctx *c, double t0, double h, bool dense, double *y0) {
+  const gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = c};
+  osc_exact(1.0, t0, y0);
+  fixed_init(f, sys, t0, y0);
+  fixed_step(f, t0, h, dense);
+}
+
+/* y' = −y + sin t from y(0) = 1 to t = 5 s with 10, 20, 40, 80 fixed steps: the step sizes
+ * into hs, and into es the error at the end or (dense_mid) the largest dense-output error at
+ * the mid-steps. */
+#define LIN_T_END 5.0 /* s */
+static void lin_fixed_errors(bool dense_mid, double hs[4], double es[4]) {
+  const gd_ode_system sys = {.dim = 1, .rhs = lin_rhs};
+  const unsigned steps[] = {10, 20, 40, 80};
+  const double y0[1] = {1.0};
+  for (size_t j = 0; j < 4; ++j) {
+    fixed f;
+    const double e_mid = fixed_run(&f, sys, y0, LIN_T_END, steps[j], dense_mid ? lin_exact : NULL);
+    hs[j] = LIN_T_END / steps[j];
+    es[j] = dense_mid ? e_mid : fabs(f.y[0] - lin_exact(LIN_T_END));
+  }
+}
+
 static void test_table(void **state) {
   (void)state;
   const gd_ode_stepper_type *t = gd_ode_stepper_find(NULL);
@@ -80,15 +122,10 @@ static void test_global_order_oscillator(void **state) {
   double hs[4], es[4];
   for (size_t j = 0; j < 4; ++j) {
     fixed f;
-    const double y0[2] = {1.0, 0.0};
-    fixed_init(&f, sys, 0.0, y0);
-    const double h = t_end / steps[j];
-    for (unsigned i = 0; i < steps[j]; ++i) {
-      fixed_step(&f, i * h, h, false);
-    }
+    fixed_run(&f, sys, osc_y0, t_end, steps[j], NULL);
     double ex[2];
     osc_exact(1.0, t_end, ex);
-    hs[j] = h;
+    hs[j] = t_end / steps[j];
     es[j] = fmax(fabs(f.y[0] - ex[0]), fabs(f.y[1] - ex[1]));
   }
   const double slope = loglog_slope(hs, es, 4);
@@ -99,21 +136,8 @@ static void test_global_order_oscillator(void **state) {
 
 static void test_global_order_linear(void **state) {
   (void)state;
-  gd_ode_system sys = {.dim = 1, .rhs = lin_rhs};
-  const double t_end = 5.0; /* s */
-  const unsigned steps[] = {10, 20, 40, 80};
   double hs[4], es[4];
-  for (size_t j = 0; j < 4; ++j) {
-    fixed f;
-    const double y0[1] = {1.0};
-    fixed_init(&f, sys, 0.0, y0);
-    const double h = t_end / steps[j];
-    for (unsigned i = 0; i < steps[j]; ++i) {
-      fixed_step(&f, i * h, h, false);
-    }
-    hs[j] = h;
-    es[j] = fabs(f.y[0] - lin_exact(t_end));
-  }
+  lin_fixed_errors(false, hs, es);
   const double slope = loglog_slope(hs, es, 4);
   print_message("y'=-y+sin t global errors %.3e %.3e %.3e %.3e, slope %.3f\n", es[0], es[1],
                 es[2], es[3], slope);
@@ -125,17 +149,14 @@ static void test_global_order_linear(void **state) {
 static void test_local_and_dense_order(void **state) {
   (void)state;
   osc_ctx c = {.omega = 1.0};
-  gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
   const double t0 = 0.3; /* s */
   const double hlist[] = {0.4, 0.2, 0.1, 0.05};
   double es[4], ed[4];
   for (size_t j = 0; j < 4; ++j) {
     const double h = hlist[j];
     double y0[2], ex[2], ym[2];
-    osc_exact(1.0, t0, y0);
     fixed f;
-    fixed_init(&f, sys, t0, y0);
-    fixed_step(&f, t0, h, true);
+    fixed_osc_step(&f, &c, t0, h, true, y0);
     osc_exact(1.0, t0 + h, ex);
     es[j] = fmax(fabs(f.y[0] - ex[0]), fabs(f.y[1] - ex[1]));
     f.type->dense_eval(2, f.cont, 0.5, ym);
@@ -160,25 +181,8 @@ static void test_local_and_dense_order(void **state) {
  * interpolation error O(h^5) and the global error O(h^5) add up to O(h^5). */
 static void test_dense_global_order(void **state) {
   (void)state;
-  gd_ode_system sys = {.dim = 1, .rhs = lin_rhs};
-  const double t_end = 5.0; /* s */
-  const unsigned steps[] = {10, 20, 40, 80};
   double hs[4], es[4];
-  for (size_t j = 0; j < 4; ++j) {
-    fixed f;
-    const double y0[1] = {1.0};
-    fixed_init(&f, sys, 0.0, y0);
-    const double h = t_end / steps[j];
-    double emax = 0.0;
-    for (unsigned i = 0; i < steps[j]; ++i) {
-      fixed_step(&f, i * h, h, true);
-      double ym;
-      f.type->dense_eval(1, f.cont, 0.5, &ym);
-      emax = fmax(emax, fabs(ym - lin_exact((i + 0.5) * h)));
-    }
-    hs[j] = h;
-    es[j] = emax;
-  }
+  lin_fixed_errors(true, hs, es);
   const double slope = loglog_slope(hs, es, 4);
   print_message("dense mid-step global max errors %.3e .. %.3e, slope %.3f\n", es[0], es[3],
                 slope);
@@ -189,15 +193,12 @@ static void test_dense_global_order(void **state) {
 static void test_error_estimate_order(void **state) {
   (void)state;
   osc_ctx c = {.omega = 1.0};
-  gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
   const double hlist[] = {0.4, 0.2, 0.1, 0.05};
   double es[4];
   for (size_t j = 0; j < 4; ++j) {
     double y0[2];
-    osc_exact(1.0, 0.3, y0);
     fixed f;
-    fixed_init(&f, sys, 0.3, y0);
-    fixed_step(&f, 0.3, hlist[j], false);
+    fixed_osc_step(&f, &c, 0.3, hlist[j], false, y0);
     es[j] = f.err;
     assert_int_equal(f.nfev, 6); /* FSAL: 6 new evaluations per step */
   }

@@ -10,7 +10,6 @@
 #include <stdbool.h>
 #include <string.h>
 
-#include "geardyn/gd_ode.h"
 #include "unit/ode_test_problems.h"
 
 typedef struct {
@@ -53,15 +52,11 @@ static int observe(const gd_ode *ode, double t0, double t1, void *ctx) {
 static void test_stop_times_exact(void **state) {
   (void)state;
   osc_ctx c = {.omega = 1.0};
-  gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.rtol = 1e-10;
   p.atol = 1e-12;
-  gd_ode *ode = NULL;
+  gd_ode *ode = osc_start(&c, &p);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
-  const double y0[2] = {1.0, 0.0};
-  gd_ode_reset(ode, 0.0, y0);
   const double stops[] = {0.1, 0.1 + 1e-13, 0.3, 1.0 / 3.0, 2.718281828, 2.7182818281,
                           7.0, 9.87654321};
   obs_rec r = {.contiguous = true, .min_len = INFINITY};
@@ -76,7 +71,7 @@ static void test_stop_times_exact(void **state) {
   assert_true(r.contiguous);
   assert_true(r.max_dense_err <= 1e-8);
   /* After the sliver 0.1 → 0.1 + 1e-13, the steps of the next call are normal again. */
-  gd_ode_reset(ode, 0.0, y0);
+  gd_ode_reset(ode, 0.0, osc_y0);
   assert_int_equal(gd_ode_advance(ode, 0.5, NULL, NULL, &err), GD_OK);
   assert_int_equal(gd_ode_advance(ode, 0.5 + 1e-13, NULL, NULL, &err), GD_OK);
   assert_true(gd_ode_time(ode) == 0.5 + 1e-13);
@@ -100,14 +95,10 @@ static void test_stop_times_exact(void **state) {
  * h_max the steps are bounded. */
 static void test_stop_grid_and_hmax(void **state) {
   (void)state;
-  gd_ode_system sys = {.dim = 1, .rhs = lin_rhs};
   gd_ode_params p = gd_ode_params_default();
   p.h_max = 0.01;
-  gd_ode *ode = NULL;
+  gd_ode *ode = lin_start(&p);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
-  const double y0 = 1.0;
-  gd_ode_reset(ode, 0.0, &y0);
   for (int i = 1; i <= 100; ++i) {
     const double ts = 0.037 * i;
     assert_int_equal(gd_ode_advance(ode, ts, NULL, NULL, &err), GD_OK);
@@ -128,12 +119,8 @@ static int stop_after_three(const gd_ode *ode, double t0, double t1, void *ctx) 
 
 static void test_observer_stops(void **state) {
   (void)state;
-  gd_ode_system sys = {.dim = 1, .rhs = lin_rhs};
-  gd_ode *ode = NULL;
+  gd_ode *ode = lin_start(NULL);
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
-  const double y0 = 1.0;
-  gd_ode_reset(ode, 0.0, &y0);
   int n = 0;
   assert_int_equal(gd_ode_advance(ode, 10.0, stop_after_three, &n, &err), GD_OK);
   assert_int_equal(n, 3);
