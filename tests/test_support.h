@@ -73,7 +73,7 @@ static inline gd_model_params gd_test_model_params(void) {
   return mp;
 }
 
-/* A fixture: pair + stiffness + model, released by gd_test_case_free. */
+/* A fixture: pair + stiffness + model (none if mp is NULL), released by gd_test_case_free. */
 typedef struct {
   gd_pair *pair;
   gd_stiffness *stiffness;
@@ -94,6 +94,9 @@ static inline void gd_test_case_make(gd_test_case *c, const gd_pair_params *pp,
   if (st != GD_OK) {
     fail_msg("gd_stiffness_create: %s", err.message);
   }
+  if (mp == NULL) {
+    return;
+  }
   st = gd_model_create(c->pair, c->stiffness, mp, &c->model, &err);
   if (st != GD_OK) {
     fail_msg("gd_model_create: %s", err.message);
@@ -104,6 +107,20 @@ static inline void gd_test_case_free(gd_test_case *c) {
   gd_model_destroy(&c->model);
   gd_stiffness_destroy(&c->stiffness);
   gd_pair_destroy(&c->pair);
+}
+
+/* The iso6336 stiffness with an engagement ramp (fraction of a mesh cycle; 0 = rectangular,
+ * GD_TEST_RAMP = the default, docs/stiffness.md). */
+static inline gd_stiffness_params gd_test_iso6336(double ramp) {
+  gd_stiffness_params sp = {.model = "iso6336", .ramp = ramp};
+  return sp;
+}
+
+/* The paper pair with gd_test_iso6336(ramp) and the model mp (NULL: no model). */
+static inline void gd_test_paper_case(gd_test_case *c, double ramp, const gd_model_params *mp) {
+  const gd_pair_params pp = gd_test_paper_pair();
+  const gd_stiffness_params sp = gd_test_iso6336(ramp);
+  gd_test_case_make(c, &pp, &sp, mp);
 }
 
 /* A constant-stiffness "table" model (two equal rows), N/m. */

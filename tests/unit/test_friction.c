@@ -64,30 +64,25 @@ static void test_law_table(void **state) {
   assert_true(gd_friction_type_coefficient(gd_friction_type_find("constant"), &fp, &c) == 0.07);
   assert_true(gd_friction_type_coefficient(gd_friction_type_find("none"), &fp, &c) == 0.0);
 
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = 0.0};
-  gd_pair *pair = NULL;
-  gd_stiffness *k = NULL;
+  gd_test_case tc;
+  gd_test_paper_case(&tc, 0.0, NULL);
   gd_error err;
-  assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
-  assert_int_equal(gd_stiffness_create(pair, &sp, &k, &err), GD_OK);
   gd_friction *f = NULL;
   gd_friction_params bad = {
       .model = "magic", .coefficient = 0.0, .oil_viscosity = 0.0, .roughness = 0.0};
-  assert_int_equal(gd_friction_create(pair, k, &bad, &f, &err), GD_EINPUT);
+  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &bad, &f, &err), GD_EINPUT);
   assert_non_null(strstr(err.message, "friction.model"));
   assert_null(f);
   gd_friction_params neg = {
       .model = "constant", .coefficient = -0.1, .oil_viscosity = 0.0, .roughness = 0.0};
-  assert_int_equal(gd_friction_create(pair, k, &neg, &f, &err), GD_EINPUT);
+  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &neg, &f, &err), GD_EINPUT);
   gd_friction_params xk0 = {
       .model = "xu_kahraman", .coefficient = 0.0, .oil_viscosity = 0.0, .roughness = 0.5e-6};
-  assert_int_equal(gd_friction_create(pair, k, &xk0, &f, &err), GD_EINPUT);
+  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &xk0, &f, &err), GD_EINPUT);
   assert_non_null(strstr(err.message, "oil_viscosity_mPas"));
   gd_friction_destroy(&f); /* NULL-safe */
   gd_friction_destroy(NULL);
-  gd_stiffness_destroy(&k);
-  gd_pair_destroy(&pair);
+  gd_test_case_free(&tc);
 }
 
 /* Path of contact and kinematics against the hand values of the header comment. */
@@ -147,18 +142,14 @@ static void test_kinematics_table1(void **state) {
  * moments flip too. Magnitudes: M_f1 = µ F ρ1, M_f2 = µ F ρ2 and P_f = µ F |u1 − u2|. */
 static void test_moments_sign_change(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = 0.0};
-  gd_pair *pair = NULL;
-  gd_stiffness *k = NULL;
+  gd_test_case tc;
+  gd_test_paper_case(&tc, 0.0, NULL);
   gd_error err;
-  assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
-  assert_int_equal(gd_stiffness_create(pair, &sp, &k, &err), GD_OK);
   const char *laws[] = {"constant", "xu_kahraman"};
   for (size_t l = 0; l < 2; ++l) {
     gd_friction_params fp = {laws[l], 0.05, 10e-3, 0.5e-6};
     gd_friction *f = NULL;
-    assert_int_equal(gd_friction_create(pair, k, &fp, &f, &err), GD_OK);
+    assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &f, &err), GD_OK);
     const double *bp = NULL;
     const size_t nbp = gd_friction_breakpoints(f, &bp);
     assert_int_equal(nbp, 3);
@@ -209,25 +200,20 @@ static void test_moments_sign_change(void **state) {
     gd_friction_destroy(&f);
     assert_null(f);
   }
-  gd_stiffness_destroy(&k);
-  gd_pair_destroy(&pair);
+  gd_test_case_free(&tc);
 }
 
 /* Load shares by the ramped iso6336 stiffness: a pair entering on its ramp carries
  * κ(age)/Σκ; the shares sum to 1. Then equal shares with a table stiffness. */
 static void test_ramp_shares(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = GD_TEST_RAMP};
-  gd_pair *pair = NULL;
-  gd_stiffness *k = NULL;
+  gd_test_case tc;
+  gd_test_paper_case(&tc, GD_TEST_RAMP, NULL);
   gd_error err;
-  assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
-  assert_int_equal(gd_stiffness_create(pair, &sp, &k, &err), GD_OK);
   gd_friction_params fp = {
       .model = "constant", .coefficient = 0.05, .oil_viscosity = 0.0, .roughness = 0.0};
   gd_friction *f = NULL;
-  assert_int_equal(gd_friction_create(pair, k, &fp, &f, &err), GD_OK);
+  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &f, &err), GD_OK);
   /* p = 0.05: new pair at age 0.05 on its ramp (κ = k_pair 0.05/0.1 = k_pair/2); old pair
    * at age 1.05, on its plateau (its exit ramp starts at ε − 0.1 = 1.6546). Shares 1/3, 2/3. */
   gd_contact_kin c0, c1;
@@ -237,21 +223,20 @@ static void test_ramp_shares(void **state) {
   assert_rel(c0.load, force / 3.0, 1e-12);
   assert_rel(c1.load, 2.0 * force / 3.0, 1e-12);
   gd_friction_destroy(&f);
-  gd_stiffness_destroy(&k);
+  gd_stiffness_destroy(&tc.stiffness);
   /* A "table" stiffness does not resolve pairs: the geometric pairs share equally (two at
    * p = 0.3 < frac ε = 0.7546, one at p = 0.8). */
   static const double tp[2] = {0.0, 0.5}, tk[2] = {3e8, 4e8};
   gd_stiffness_params st = {.model = "table", .table_phase = tp, .table_k = tk, .table_n = 2};
-  assert_int_equal(gd_stiffness_create(pair, &st, &k, &err), GD_OK);
-  assert_int_equal(gd_friction_create(pair, k, &fp, &f, &err), GD_OK);
+  assert_int_equal(gd_stiffness_create(tc.pair, &st, &tc.stiffness, &err), GD_OK);
+  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &f, &err), GD_OK);
   assert_int_equal(gd_friction_pair(f, 0.3, 100.0, force, 1, &c1, NULL), 1);
   assert_rel(c1.load, 0.5 * force, 1e-15);
   assert_int_equal(gd_friction_pair(f, 0.8, 100.0, force, 0, &c0, NULL), 1);
   assert_int_equal(gd_friction_pair(f, 0.8, 100.0, force, 1, &c1, NULL), 0);
   assert_rel(c0.load, force, 1e-15);
   gd_friction_destroy(&f);
-  gd_stiffness_destroy(&k);
-  gd_pair_destroy(&pair);
+  gd_test_case_free(&tc);
 }
 
 /* The µ table of gd_friction_set_speed against the law itself: the friction moments and
@@ -261,18 +246,14 @@ static void test_ramp_shares(void **state) {
  * law is used exactly (identical results). */
 static void test_table_matches_law(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = GD_TEST_RAMP};
-  gd_pair *pair = NULL;
-  gd_stiffness *k = NULL;
+  gd_test_case tc;
+  gd_test_paper_case(&tc, GD_TEST_RAMP, NULL);
   gd_error err;
-  assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
-  assert_int_equal(gd_stiffness_create(pair, &sp, &k, &err), GD_OK);
   gd_friction_params fp = {
       .model = "xu_kahraman", .coefficient = 0.0, .oil_viscosity = 10e-3, .roughness = 0.5e-6};
   gd_friction *exact = NULL, *tab = NULL;
-  assert_int_equal(gd_friction_create(pair, k, &fp, &exact, &err), GD_OK);
-  assert_int_equal(gd_friction_create(pair, k, &fp, &tab, &err), GD_OK);
+  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &exact, &err), GD_OK);
+  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &tab, &err), GD_OK);
   const double w1 = 2000.0 * GD_TEST_RPM, force = 6000.0;
   assert_int_equal(gd_friction_set_speed(tab, w1, 8000.0), GD_OK);
   assert_int_equal(gd_friction_set_speed(tab, -1.0, 8000.0), GD_EINVAL);
@@ -303,8 +284,7 @@ static void test_table_matches_law(void **state) {
   assert_true(a.moment1 == b.moment1);
   gd_friction_destroy(&exact);
   gd_friction_destroy(&tab);
-  gd_stiffness_destroy(&k);
-  gd_pair_destroy(&pair);
+  gd_test_case_free(&tc);
 }
 
 int main(void) {

@@ -10,12 +10,10 @@
 
 static void test_te_cache_matches_libm(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = GD_TEST_RAMP};
   gd_model_params mp = gd_test_model_params();
   mp.te_phase = 0.7;
   gd_test_case c;
-  gd_test_case_make(&c, &pp, &sp, &mp);
+  gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
   const double y[GD_MODEL_DIM] = {1e-4, -2e-5, 0.3, -0.1};
   const double speeds_rpm[] = {100.0, 3500.0, 9000.0};
   const double stages[] = {0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0};
@@ -99,11 +97,9 @@ static void test_force_law_and_static_state(void **state) {
 
 static void test_linear_window_equals_eval(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = GD_TEST_RAMP};
-  gd_model_params mp = gd_test_model_params();
+  const gd_model_params mp = gd_test_model_params();
   gd_test_case c;
-  gd_test_case_make(&c, &pp, &sp, &mp);
+  gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
   assert_true(gd_stiffness_linear_between_breakpoints(c.stiffness));
   const double *bp = NULL;
   const size_t nb = gd_stiffness_breakpoints(c.stiffness, &bp);

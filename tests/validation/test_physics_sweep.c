@@ -21,12 +21,10 @@
 
 static void test_low_speed_limit(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = GD_TEST_RAMP};
   gd_model_params mp = gd_test_model_params();
   mp.te_amplitude = 0.0;
   gd_test_case c;
-  gd_test_case_make(&c, &pp, &sp, &mp);
+  gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
   gd_steady_params st = gd_steady_params_default();
   st.settle_cycles = 20;
   st.record_cycles = 10;
@@ -53,11 +51,9 @@ static void test_low_speed_limit(void **state) {
 
 static void test_resonance_hysteresis(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = GD_TEST_RAMP};
-  gd_model_params mp = gd_test_model_params();
+  const gd_model_params mp = gd_test_model_params();
   gd_test_case c;
-  gd_test_case_make(&c, &pp, &sp, &mp);
+  gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
   const double w0 = gd_model_main_resonance_speed(c.model);
   gd_sweep_params p = gd_sweep_params_default();
   p.from_speed = 0.3 * w0;
@@ -97,11 +93,9 @@ static void test_resonance_hysteresis(void **state) {
 
 static void test_full_sweep_rectangular(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = 0.0};
-  gd_model_params mp = gd_test_model_params();
+  const gd_model_params mp = gd_test_model_params();
   gd_test_case c;
-  gd_test_case_make(&c, &pp, &sp, &mp);
+  gd_test_paper_case(&c, 0.0, &mp);
   gd_sweep_params p = gd_sweep_params_default(); /* 100…9000 rpm, 200 points, 200 + 100 */
   p.down = 0;
   gd_sweep_result *r = NULL;
