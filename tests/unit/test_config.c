@@ -9,6 +9,7 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include <dirent.h>
 #include <math.h>
 
 #include "io/config_impl.h"
@@ -115,7 +116,7 @@ static void test_default_yaml_is_default(void **state) {
 
 static void test_example_is_default_text(void **state) {
   (void)state;
-  char *text = slurp(GD_SOURCE_DIR "/examples/paper-table1.yaml");
+  char *text = gd_test_slurp(GD_SOURCE_DIR "/examples/paper-table1.yaml");
   assert_non_null(text);
   assert_string_equal(text, gd_config_default_yaml());
   free(text);
@@ -345,7 +346,7 @@ static void test_table_good(void **state) {
 /* docs/input.md carries the schema row of every key, verbatim. */
 static void test_docs_list_every_key(void **state) {
   (void)state;
-  char *doc = slurp(GD_SOURCE_DIR "/docs/input.md");
+  char *doc = gd_test_slurp(GD_SOURCE_DIR "/docs/input.md");
   assert_non_null(doc);
   size_t n = 0;
   const gd_config_key *schema = gd_config_schema(&n);

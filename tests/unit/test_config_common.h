@@ -1,9 +1,9 @@
-/* Helpers shared by the config tests: temporary folders and files, config comparison.
+/* Helpers shared by the config tests: temporary folders and files (on test_tmpdir.h), config
+ * comparison.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef GD_TEST_CONFIG_COMMON_H
 #define GD_TEST_CONFIG_COMMON_H
 
-#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,7 +12,7 @@
 #include "geardyn/gd_config.h"
 #include "test_tmpdir.h"
 
-/* A mkdtemp folder under /tmp; files are removed by tmp_cleanup. */
+/* A mkdtemp folder under $TMPDIR or /tmp; removed with its files by tmp_cleanup. */
 typedef struct {
   char dir[256];
 } tmp_dir;
@@ -33,39 +33,7 @@ static inline int tmp_write(const tmp_dir *t, const char *name, const char *text
   return fclose(f) == 0 && ok;
 }
 
-static inline void tmp_cleanup(const tmp_dir *t) {
-  DIR *d = opendir(t->dir);
-  if (d != NULL) {
-    struct dirent *e;
-    while ((e = readdir(d)) != NULL) {
-      if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0) {
-        char p[600];
-        snprintf(p, sizeof p, "%s/%s", t->dir, e->d_name);
-        unlink(p);
-      }
-    }
-    closedir(d);
-  }
-  rmdir(t->dir);
-}
-
-/* Whole file as a NUL-terminated string (caller frees), NULL if unreadable. */
-static inline char *slurp(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (f == NULL) {
-    return NULL;
-  }
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *buf = malloc((size_t)n + 1);
-  if (buf != NULL) {
-    size_t got = fread(buf, 1, (size_t)n, f);
-    buf[got] = '\0';
-  }
-  fclose(f);
-  return buf;
-}
+static inline void tmp_cleanup(const tmp_dir *t) { (void)gd_test_tmpdir_remove(t->dir); }
 
 /* Field-by-field equality of two configs, ignoring `source` and the table arrays' addresses
  * (their contents are compared). Returns the name of the first differing field or NULL. */

@@ -21,25 +21,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "test_support.h"
 #include "test_tmpdir.h"
 
-#define PI 3.14159265358979323846
-/** rpm → rad/s (1 rpm = 2π/60 rad/s), independent of the library's constant. */
-#define RAD_S_PER_RPM (2.0 * PI / 60.0)
 /** %.10g keeps a relative error ≤ 5e-10; 1e-9 proves ≥ 9 significant digits. */
 #define REL_TOL 1e-9
-
-static char g_root[512];
-
-static int setup(void **state) {
-  (void)state;
-  return gd_test_tmpdir_make(g_root, sizeof g_root, "gd_csv_");
-}
-
-static int teardown(void **state) {
-  (void)state;
-  return gd_test_tmpdir_remove(g_root);
-}
 
 static void assert_rel(double got, double want) {
   double tol = REL_TOL * fabs(want);
@@ -48,27 +34,10 @@ static void assert_rel(double got, double want) {
   }
 }
 
-/* Reads a whole file (malloc'd). */
-static char *slurp(const char *path) {
-  FILE *fp = fopen(path, "rb");
-  if (fp == NULL) {
-    return NULL;
-  }
-  fseek(fp, 0, SEEK_END);
-  long n = ftell(fp);
-  fseek(fp, 0, SEEK_SET);
-  char *buf = malloc((size_t)n + 1);
-  assert_non_null(buf);
-  assert_int_equal(fread(buf, 1, (size_t)n, fp), (size_t)n);
-  buf[n] = '\0';
-  fclose(fp);
-  return buf;
-}
-
 /* Values with many significant digits so that a lossy format would show. */
 static void make_point(gd_point *p, double rpm, double k) {
   memset(p, 0, sizeof *p);
-  p->pinion_speed = rpm * RAD_S_PER_RPM;
+  p->pinion_speed = rpm * GD_TEST_RPM;
   p->mesh_frequency = rpm / 60.0 * 49.0;
   p->dynamic_factor = 1.0 + k * 0.123456789123;
   p->max_force = 2551.2345678912 * (1.0 + k);
@@ -97,11 +66,11 @@ static void test_sweep_csv(void **state) {
   r.up = up;
   r.down = down;
   char path[700];
-  snprintf(path, sizeof path, "%s/sweep.csv", g_root);
+  snprintf(path, sizeof path, "%s/sweep.csv", gd_test_root());
   gd_error err;
   gd_error_clear(&err);
   assert_int_equal(gd_write_sweep_csv(path, &r, &err), GD_OK);
-  char *text = slurp(path);
+  char *text = gd_test_slurp(path);
   assert_non_null(text);
 
   /* header: the exact contract string */
@@ -126,7 +95,7 @@ static void test_sweep_csv(void **state) {
     }
     assert_int_equal(nf, 13);
     const gd_point *p = want[row];
-    assert_rel(strtod(fields[0], NULL), p->pinion_speed / RAD_S_PER_RPM);
+    assert_rel(strtod(fields[0], NULL), p->pinion_speed / GD_TEST_RPM);
     assert_string_equal(fields[1], want_dir[row]);
     assert_rel(strtod(fields[2], NULL), p->mesh_frequency);
     assert_rel(strtod(fields[3], NULL), p->dynamic_factor);
@@ -147,7 +116,8 @@ static void test_sweep_csv(void **state) {
   /* up only: header + 3 rows */
   r.down = NULL;
   assert_int_equal(gd_write_sweep_csv(path, &r, &err), GD_OK);
-  text = slurp(path);
+  text = gd_test_slurp(path);
+  assert_non_null(text);
   int lines = 0;
   for (const char *c = text; *c; ++c) {
     lines += *c == '\n';
@@ -162,7 +132,7 @@ static void test_sweep_csv_unwritable(void **state) {
   gd_sweep_result r;
   memset(&r, 0, sizeof r);
   char path[700];
-  snprintf(path, sizeof path, "%s/missing/sweep.csv", g_root);
+  snprintf(path, sizeof path, "%s/missing/sweep.csv", gd_test_root());
   gd_error err;
   gd_error_clear(&err);
   assert_int_equal(gd_write_sweep_csv(path, &r, &err), GD_EIO);
@@ -173,7 +143,7 @@ static void test_sweep_csv_unwritable(void **state) {
 static void test_time_csv(void **state) {
   (void)state;
   char path[700];
-  snprintf(path, sizeof path, "%s/time.csv", g_root);
+  snprintf(path, sizeof path, "%s/time.csv", gd_test_root());
   gd_error err;
   gd_timecsv *w = NULL;
   assert_int_equal(gd_timecsv_open(path, &w, &err), GD_OK);
@@ -196,7 +166,7 @@ static void test_time_csv(void **state) {
   }
   assert_int_equal(gd_timecsv_close(&w, &err), GD_OK);
   assert_null(w);
-  char *text = slurp(path);
+  char *text = gd_test_slurp(path);
   assert_non_null(text);
   /* header exact; values compared numerically (3.21e-6 m · 1e6 need not print as "3.21") */
   char *line = strchr(text, '\n');
@@ -238,7 +208,7 @@ static void test_stiffness_csv(void **state) {
   memset(&pp, 0, sizeof pp);
   /* the paper's Table-1 pair (DESIGN.md) */
   pp.module = 4.0e-3;
-  pp.pressure_angle = 20.0 * PI / 180.0;
+  pp.pressure_angle = 20.0 * GD_TEST_PI / 180.0;
   pp.face_width = 15.0e-3;
   pp.backlash = 0.1e-3;
   pp.material = (gd_material){206.0e9, 0.3, 7850.0};
@@ -257,11 +227,11 @@ static void test_stiffness_csv(void **state) {
   gd_stiffness *s = NULL;
   assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_OK);
   char path[700];
-  snprintf(path, sizeof path, "%s/stiffness.csv", g_root);
+  snprintf(path, sizeof path, "%s/stiffness.csv", gd_test_root());
   enum { N = 64 };
   /* without load-sharing states: the model's k and pairs, the tooth columns nan */
   assert_int_equal(gd_write_stiffness_tooth_csv(path, s, N, NULL, &err), GD_OK);
-  char *text = slurp(path);
+  char *text = gd_test_slurp(path);
   assert_non_null(text);
   const char *header = "mesh_phase,stiffness_N_per_m,pairs_in_contact,loaded_ste_um,";
   assert_memory_equal(text, header, strlen(header));
@@ -297,7 +267,7 @@ static void test_time_csv_write_failure(void **state) {
   assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
 
   char path[700];
-  snprintf(path, sizeof path, "%s/full.csv", g_root);
+  snprintf(path, sizeof path, "%s/full.csv", gd_test_root());
   gd_error err;
   gd_error_clear(&err);
   gd_timecsv *w = NULL;
@@ -322,7 +292,7 @@ static void test_time_csv_write_failure(void **state) {
   struct stat sb;
   assert_int_not_equal(stat(path, &sb), 0);
   char cmd[800];
-  snprintf(cmd, sizeof cmd, "ls '%s' | grep -q '\\.tmp$'", g_root);
+  snprintf(cmd, sizeof cmd, "ls '%s' | grep -q '\\.tmp$'", gd_test_root());
   assert_int_not_equal(system(cmd), 0); /* no temporary left */
 }
 
@@ -334,5 +304,5 @@ int main(void) {
       cmocka_unit_test(test_time_csv_write_failure),
       cmocka_unit_test(test_stiffness_csv),
   };
-  return cmocka_run_group_tests(tests, setup, teardown);
+  return cmocka_run_group_tests(tests, gd_test_root_setup, gd_test_root_teardown);
 }

@@ -20,24 +20,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "test_support.h"
 #include "test_tmpdir.h"
 
-#define PI 3.14159265358979323846
-#define RAD_S_PER_RPM (2.0 * PI / 60.0)
 /** JSON reals carry 10 significant digits: 1e-9 relative proves ≥ 9. */
 #define REL_TOL 1e-9
-
-static char g_root[512];
-
-static int setup(void **state) {
-  (void)state;
-  return gd_test_tmpdir_make(g_root, sizeof g_root, "gd_json_");
-}
-
-static int teardown(void **state) {
-  (void)state;
-  return gd_test_tmpdir_remove(g_root);
-}
 
 static void assert_rel(double got, double want) {
   if (!(fabs(got - want) <= REL_TOL * fabs(want))) {
@@ -79,7 +66,7 @@ static void paper_pair(gd_pair_params *pp) {
   memset(pp, 0, sizeof *pp);
   /* the paper's Table-1 pair (DESIGN.md) */
   pp->module = 4.0e-3;
-  pp->pressure_angle = 20.0 * PI / 180.0;
+  pp->pressure_angle = 20.0 * GD_TEST_PI / 180.0;
   pp->face_width = 15.0e-3;
   pp->backlash = 0.1e-3;
   pp->material = (gd_material){206.0e9, 0.3, 7850.0};
@@ -98,8 +85,8 @@ static void make_config(gd_config *cfg) {
                                   (gd_friction_params){"xu_kahraman", 0.05, 0.010, 0.5e-6},
                                   GD_CONTACT_MODEL_LUMPED, {NULL, NULL}, {0, 0}};
   snprintf(cfg->stiffness_model, sizeof cfg->stiffness_model, "iso6336");
-  cfg->sweep.from_speed = 100.0 * RAD_S_PER_RPM;
-  cfg->sweep.to_speed = 9000.0 * RAD_S_PER_RPM;
+  cfg->sweep.from_speed = 100.0 * GD_TEST_RPM;
+  cfg->sweep.to_speed = 9000.0 * GD_TEST_RPM;
   cfg->sweep.points = 200;
   cfg->sweep.up = 1;
   cfg->sweep.down = 1;
@@ -129,7 +116,7 @@ static void test_summary(void **state) {
   static const double kv_down[N] = {1.1, 1.5, 2.9876543210987, 1.2};
   for (int i = 0; i < N; ++i) {
     memset(&up[i], 0, sizeof up[i]);
-    up[i].pinion_speed = (1000.0 + 1000.0 * i) * RAD_S_PER_RPM;
+    up[i].pinion_speed = (1000.0 + 1000.0 * i) * GD_TEST_RPM;
     up[i].dynamic_factor = kv_up[i];
     up[i].mesh_efficiency = 0.99 - 0.001 * i;
     up[i].friction_power_loss = 100.0 * (1.0 + i); /* W */
@@ -138,9 +125,9 @@ static void test_summary(void **state) {
   }
   up[1].contact_loss_fraction = 0.1;
   up[2].contact_loss_fraction = 0.05;
-  gd_jump jump = {GD_SWEEP_DOWN, 3000.0 * RAD_S_PER_RPM, 2000.0 * RAD_S_PER_RPM,
+  gd_jump jump = {GD_SWEEP_DOWN, 3000.0 * GD_TEST_RPM, 2000.0 * GD_TEST_RPM,
                   2.9876543210987, 1.5};
-  gd_peak peak = {GD_SWEEP_UP, 2000.0 * RAD_S_PER_RPM, 2.123456789123, 0.987654321};
+  gd_peak peak = {GD_SWEEP_UP, 2000.0 * GD_TEST_RPM, 2.123456789123, 0.987654321};
   gd_sweep_result r;
   memset(&r, 0, sizeof r);
   r.n = N;
@@ -150,15 +137,15 @@ static void test_summary(void **state) {
   r.n_jumps = 1;
   r.peaks = &peak;
   r.n_peaks = 1;
-  r.hysteresis_from = 2000.0 * RAD_S_PER_RPM;
-  r.hysteresis_to = 3000.0 * RAD_S_PER_RPM;
+  r.hysteresis_from = 2000.0 * GD_TEST_RPM;
+  r.hysteresis_to = 3000.0 * GD_TEST_RPM;
   r.natural_frequency = 1234.56789012;
-  r.main_resonance_speed = 1511.7157838 * RAD_S_PER_RPM;
+  r.main_resonance_speed = 1511.7157838 * GD_TEST_RPM;
   r.steps = 123456789UL;
   r.rhs_evals = 987654321UL;
 
   char path[700];
-  snprintf(path, sizeof path, "%s/summary.json", g_root);
+  snprintf(path, sizeof path, "%s/summary.json", gd_test_root());
   gd_error err;
   gd_error_clear(&err);
   /* pair and model may be NULL: the values that need them are null */
@@ -278,11 +265,11 @@ static void test_info(void **state) {
   if (root == NULL) {
     fail_msg("info json: %d: %s", je.line, je.text);
   }
-  const double mm = 4.0, cos_a = cos(20.0 * PI / 180.0);
+  const double mm = 4.0, cos_a = cos(20.0 * GD_TEST_PI / 180.0);
   assert_rel(num_at(root, "pinion.pitch_diameter_mm"), mm * 49.0);
   assert_rel(num_at(root, "gear.pitch_diameter_mm"), mm * 51.0);
   assert_rel(num_at(root, "pinion.base_diameter_mm"), mm * 49.0 * cos_a);
-  assert_rel(num_at(root, "base_pitch_mm"), PI * mm * cos_a);
+  assert_rel(num_at(root, "base_pitch_mm"), GD_TEST_PI * mm * cos_a);
   assert_rel(num_at(root, "center_distance_mm"), mm * (49.0 + 51.0) / 2.0);
   assert_rel(num_at(root, "operating_pressure_angle_deg"), 20.0);
   assert_int_equal(json_integer_value(at(root, "pinion.teeth")), 49);
@@ -298,7 +285,7 @@ static void test_info(void **state) {
   if (have_iso) {
     assert_rel(num_at(root, "iso6336.mesh_stiffness_N_per_mm_um"), iso.c_gamma_alpha * 1e-9);
     assert_rel(num_at(root, "iso6336.single_pair_stiffness_N_per_mm_um"), iso.c_single * 1e-9);
-    assert_rel(num_at(root, "iso6336.resonance_speed_rpm"), iso.resonance_speed / RAD_S_PER_RPM);
+    assert_rel(num_at(root, "iso6336.resonance_speed_rpm"), iso.resonance_speed / GD_TEST_RPM);
     assert_rel(num_at(root, "iso6336.resonance_ratio_N"), cfg.sweep.to_speed / iso.resonance_speed);
   }
   /* ISO 6336-3 per gear: the library's values, σ_F0 at F_t = T1 / r1 (MPa = Pa · 1e-6). */
@@ -326,7 +313,7 @@ static void test_info(void **state) {
   if (m != NULL) {
     assert_rel(num_at(root, "natural_frequency_Hz"), gd_model_natural_frequency(m));
     assert_rel(num_at(root, "main_resonance_speed_rpm"),
-               gd_model_main_resonance_speed(m) / RAD_S_PER_RPM);
+               gd_model_main_resonance_speed(m) / GD_TEST_RPM);
     assert_rel(num_at(root, "static_mesh_force_N"), gd_model_static_force(m));
     assert_rel(num_at(root, "equivalent_mass_kg"), gd_model_equivalent_mass(m));
     assert_rel(num_at(root, "mean_mesh_stiffness_N_per_m"), gd_model_mean_stiffness(m));
@@ -344,5 +331,5 @@ int main(void) {
       cmocka_unit_test(test_summary),
       cmocka_unit_test(test_info),
   };
-  return cmocka_run_group_tests(tests, setup, teardown);
+  return cmocka_run_group_tests(tests, gd_test_root_setup, gd_test_root_teardown);
 }

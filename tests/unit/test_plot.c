@@ -23,28 +23,20 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "test_support.h"
 #include "test_tmpdir.h"
 
-#define PI 3.14159265358979323846
-#define RAD_S_PER_RPM (2.0 * PI / 60.0)
 /** Minimum size of a real plot, bytes (see header comment). */
 #define MIN_PLOT_BYTES 10000L
 #define NPTS 180u
 
-static char g_root[512];
-
-static int setup(void **state) {
-  (void)state;
-  return gd_test_tmpdir_make(g_root, sizeof g_root, "gd_plot_");
-}
-
+/* The folder of gd_test_root_setup, kept (and named on stderr) if GD_KEEP_PLOTS is set. */
 static int teardown(void **state) {
-  (void)state;
   if (getenv("GD_KEEP_PLOTS") != NULL) {
-    fprintf(stderr, "plots kept in %s\n", g_root);
+    fprintf(stderr, "plots kept in %s\n", gd_test_root());
     return 0;
   }
-  return gd_test_tmpdir_remove(g_root);
+  return gd_test_root_teardown(state);
 }
 
 static long file_size(const char *path) {
@@ -80,7 +72,7 @@ static void check_png_svg(const char *noext) {
 
 /* No "*.tmp" left next to the results. */
 static void check_no_tmp(void) {
-  DIR *d = opendir(g_root);
+  DIR *d = opendir(gd_test_root());
   assert_non_null(d);
   struct dirent *e;
   while ((e = readdir(d)) != NULL) {
@@ -106,7 +98,7 @@ static void fill_sweep(gd_sweep_result *r, gd_point *up, gd_point *down, double 
     double rpm = 100.0 + (9000.0 - 100.0) * (double)i / (double)(NPTS - 1);
     gd_point *u = &up[i], *d = &down[i];
     memset(u, 0, sizeof *u);
-    u->pinion_speed = rpm * RAD_S_PER_RPM;
+    u->pinion_speed = rpm * GD_TEST_RPM;
     /* jump: the up sweep stays on the upper branch a little past the resonance */
     u->dynamic_factor = sdof(rpm - shift, res_rpm, 0.08) +
                         0.15 * exp(-pow((rpm - 0.5 * res_rpm) / 150.0, 2.0)) +
@@ -117,7 +109,7 @@ static void fill_sweep(gd_sweep_result *r, gd_point *up, gd_point *down, double 
                         0.15 * exp(-pow((rpm - 0.5 * res_rpm) / 150.0, 2.0));
     d->contact_loss_fraction = 0.0;
   }
-  r->main_resonance_speed = res_rpm * RAD_S_PER_RPM;
+  r->main_resonance_speed = res_rpm * GD_TEST_RPM;
   r->natural_frequency = res_rpm / 60.0 * 49.0;
 }
 
@@ -130,7 +122,7 @@ static void test_plot_sweep(void **state) {
   gd_sweep_result r;
   fill_sweep(&r, up, down, 3600.0, 150.0);
   char noext[700];
-  snprintf(noext, sizeof noext, "%s/sweep", g_root);
+  snprintf(noext, sizeof noext, "%s/sweep", gd_test_root());
   gd_error err;
   gd_error_clear(&err);
   assert_int_equal(gd_plot_sweep(noext, "Paper pair (z = 49/51, m = 4 mm), T = 500 N·m", &r,
@@ -139,7 +131,7 @@ static void test_plot_sweep(void **state) {
   check_png_svg(noext);
   /* up only */
   r.down = NULL;
-  snprintf(noext, sizeof noext, "%s/sweep_up", g_root);
+  snprintf(noext, sizeof noext, "%s/sweep_up", gd_test_root());
   assert_int_equal(gd_plot_sweep(noext, "up only", &r, &err), GD_OK);
   check_png_svg(noext);
   check_no_tmp();
@@ -161,7 +153,7 @@ static void test_plot_compare(void **state) {
   const gd_sweep_result *rs[2] = {&r1, &r2};
   const char *labels[2] = {"standard (ε = 1.68)", "HCR (ε = 2.08)"};
   char noext[700];
-  snprintf(noext, sizeof noext, "%s/compare", g_root);
+  snprintf(noext, sizeof noext, "%s/compare", gd_test_root());
   gd_error err;
   assert_int_equal(gd_plot_sweep_compare(noext, "Standard against high contact ratio", rs,
                                          labels, 2, &err),
@@ -189,13 +181,13 @@ static void test_plot_xy(void **state) {
   gd_plot_lines spec = {"DTE spectrum at 3600 rpm", "frequency (Hz)", "amplitude (µm)", f, N,
                         ys, labels, 2, 1};
   char noext[700];
-  snprintf(noext, sizeof noext, "%s/spectrum", g_root);
+  snprintf(noext, sizeof noext, "%s/spectrum", gd_test_root());
   gd_error err;
   assert_int_equal(gd_plot_xy(noext, &spec, &err), GD_OK);
   check_png_svg(noext);
   spec.log_y = 0;
   spec.labels = NULL;
-  snprintf(noext, sizeof noext, "%s/linear", g_root);
+  snprintf(noext, sizeof noext, "%s/linear", gd_test_root());
   assert_int_equal(gd_plot_xy(noext, &spec, &err), GD_OK);
   check_png_svg(noext);
   spec.n = 1;
@@ -211,7 +203,7 @@ static void test_plot_unwritable(void **state) {
   const double *ys[1] = {y};
   gd_plot_lines spec = {"t", "x (-)", "y (-)", x, 2, ys, NULL, 1, 0};
   char noext[700];
-  snprintf(noext, sizeof noext, "%s/no/such/folder/p", g_root);
+  snprintf(noext, sizeof noext, "%s/no/such/folder/p", gd_test_root());
   gd_error err;
   gd_error_clear(&err);
   assert_int_equal(gd_plot_xy(noext, &spec, &err), GD_EIO);
@@ -237,21 +229,21 @@ static void test_plot_parallel(void **state) {
     const double *ys[1] = {y};
     gd_plot_lines spec = {"parallel", "x (-)", "y (-)", x, N, ys, NULL, 1, 0};
     char noext[700];
-    snprintf(noext, sizeof noext, "%s/par%d", g_root, k);
+    snprintf(noext, sizeof noext, "%s/par%d", gd_test_root(), k);
     gd_error e;
     status[k] = gd_plot_xy(noext, &spec, &e);
   }
   for (int k = 0; k < NPLOTS; ++k) {
     assert_int_equal(status[k], GD_OK);
     char noext[700];
-    snprintf(noext, sizeof noext, "%s/par%d", g_root, k);
+    snprintf(noext, sizeof noext, "%s/par%d", gd_test_root(), k);
     char p[800];
     snprintf(p, sizeof p, "%s.png", noext);
     assert_true(file_size(p) > 0);
     /* the same page rendered alone or in parallel gives the same file (cairo output is
      * deterministic): a race would show as a different or truncated file */
     char p0[800];
-    snprintf(p0, sizeof p0, "%s/par0.png", g_root);
+    snprintf(p0, sizeof p0, "%s/par0.png", gd_test_root());
     assert_int_equal(file_size(p), file_size(p0));
   }
 }
@@ -264,5 +256,5 @@ int main(void) {
       cmocka_unit_test(test_plot_unwritable),
       cmocka_unit_test(test_plot_parallel),
   };
-  return cmocka_run_group_tests(tests, setup, teardown);
+  return cmocka_run_group_tests(tests, gd_test_root_setup, teardown);
 }
