@@ -123,6 +123,49 @@ static inline void gd_test_paper_case(gd_test_case *c, double ramp, const gd_mod
   gd_test_case_make(c, &pp, &sp, mp);
 }
 
+/* One steady-state point at rpm from the static state (phase 0): settle and record mesh
+ * cycles, the samples to sample(ctx) unless sample is NULL; y (GD_MODEL_DIM values) receives
+ * the final state. A failure fails the test. */
+static inline gd_point gd_test_steady_point(gd_model *m, double rpm, unsigned settle,
+                                            unsigned record, gd_sample_fn sample, void *ctx,
+                                            double *y) {
+  gd_steady_params st = gd_steady_params_default();
+  st.settle_cycles = settle;
+  st.record_cycles = record;
+  double phase = 0.0;
+  gd_model_set_operating_point(m, rpm * GD_TEST_RPM, phase);
+  gd_model_static_state(m, y);
+  gd_point pt;
+  gd_error err;
+  const gd_status s =
+      gd_steady_state(m, &st, rpm * GD_TEST_RPM, y, &phase, sample, ctx, NULL, &pt, &err);
+  if (s != GD_OK) {
+    fail_msg("steady state at %g rpm: %s", rpm, err.message);
+  }
+  return pt;
+}
+
+/* The sweep(s) p on m (release with gd_sweep_result_destroy); a failure fails the test. */
+static inline gd_sweep_result *gd_test_sweep(gd_model *m, const gd_sweep_params *p) {
+  gd_sweep_result *r = NULL;
+  gd_error err;
+  if (gd_sweep_run(m, p, NULL, NULL, &r, &err) != GD_OK) {
+    fail_msg("sweep: %s", err.message);
+  }
+  return r;
+}
+
+/* The nominal root stress σ_F0 of gear (GD_PINION/GD_GEAR) for the pinion torque, load at
+ * the outer point of single contact (gd_root_stress_nominal). */
+static inline double gd_test_nominal_root_stress(const gd_pair *pair, int gear, double torque) {
+  gd_error err;
+  const double r1 = gd_pair_get_geom(pair)->gear[GD_PINION].pitch_radius;
+  double s = 0.0;
+  assert_int_equal(gd_root_stress_nominal(pair, gear, GD_LOAD_OUTER_SINGLE, torque / r1, &s, &err),
+                   GD_OK);
+  return s;
+}
+
 /* A constant-stiffness "table" model (two equal rows), N/m. */
 typedef struct {
   double phase[2];

@@ -52,15 +52,6 @@ static void release(fixture *f) {
   gd_pair_destroy(&f->pair);
 }
 
-static double nominal(const gd_pair *pair, int gear) {
-  gd_error err;
-  const double r1 = gd_pair_get_geom(pair)->gear[GD_PINION].pitch_radius;
-  double s = 0.0;
-  assert_int_equal(gd_root_stress_nominal(pair, gear, GD_LOAD_OUTER_SINGLE, TORQUE / r1, &s, &err),
-                   GD_OK);
-  return s;
-}
-
 static void assert_rel(double got, double want, double tol, const char *what) {
   if (!(fabs(got - want) <= tol * fabs(want))) {
     fail_msg("%s: got %.12g, want %.12g (rel %.3g, tol %g)", what, got, want, (got - want) / want,
@@ -158,7 +149,8 @@ static void test_static_equals_iso_method_b(void **state) {
   const gd_pair_geom *g = gd_pair_get_geom(f.pair);
   const double fs = TORQUE / g->gear[GD_PINION].base_radius;
   const double eps = g->contact_ratio, fe = eps - floor(eps);
-  const double s0[2] = {nominal(f.pair, GD_PINION), nominal(f.pair, GD_GEAR)};
+  const double s0[2] = {gd_test_nominal_root_stress(f.pair, GD_PINION, TORQUE),
+                        gd_test_nominal_root_stress(f.pair, GD_GEAR, TORQUE)};
   print_message("Table-1 pair, T1 = %g N·m: sigma_F0 (ISO 6336-3 method B) = %.6f MPa pinion, "
                 "%.6f MPa gear\n",
                 TORQUE, s0[0] * 1e-6, s0[1] * 1e-6);

@@ -10,23 +10,6 @@ static void assert_rel(double got, double want, double tol) {
   }
 }
 
-/* One steady-state point from the static state. */
-static gd_point run_point(gd_model *m, double rpm, unsigned settle, unsigned record, double *y) {
-  gd_steady_params st = gd_steady_params_default();
-  st.settle_cycles = settle;
-  st.record_cycles = record;
-  double phase = 0.0;
-  gd_model_set_operating_point(m, rpm * GD_TEST_RPM, phase);
-  gd_model_static_state(m, y);
-  gd_point pt;
-  gd_error err;
-  gd_status s = gd_steady_state(m, &st, rpm * GD_TEST_RPM, y, &phase, NULL, NULL, NULL, &pt, &err);
-  if (s != GD_OK) {
-    fail_msg("steady state at %g rpm: %s", rpm, err.message);
-  }
-  return pt;
-}
-
 /* friction.model none is the frictionless model: no friction handle, the stiffness
  * breakpoints only, no loss, and the same K_v, DTE and steps as an unset friction model
  * (bit for bit). An independent route through the friction code — the constant law with
@@ -36,8 +19,6 @@ static gd_point run_point(gd_model *m, double rpm, unsigned settle, unsigned rec
  * instants (measured difference 1.2e-5). */
 static void test_none_unchanged(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = GD_TEST_RAMP};
   const double rpm[2] = {1000.0, 3000.0};
   const char *names[3] = {NULL, "none", "constant"};
   gd_point ref[2];
@@ -46,7 +27,7 @@ static void test_none_unchanged(void **state) {
     mp.friction.model = names[v];
     mp.friction.coefficient = v == 2 ? 0.0 : 0.3; /* ignored by "none" */
     gd_test_case c;
-    gd_test_case_make(&c, &pp, &sp, &mp);
+    gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
     if (v < 2) {
       assert_null(gd_model_friction(c.model));
       const double *bm = NULL, *bs = NULL;
@@ -56,7 +37,7 @@ static void test_none_unchanged(void **state) {
     }
     for (int i = 0; i < 2; ++i) {
       double y[GD_MODEL_DIM];
-      gd_point pt = run_point(c.model, rpm[i], 30, 10, y);
+      gd_point pt = gd_test_steady_point(c.model, rpm[i], 30, 10, NULL, NULL, y);
       if (v == 0) {
         ref[i] = pt;
       } else if (v == 1) {
@@ -88,16 +69,14 @@ static void test_none_unchanged(void **state) {
  * quasi-static) and the residual vibration. Tolerance: 2 % of the loss. */
 static void test_constant_vs_niemann(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = 0.0};
   gd_model_params mp = gd_test_model_params();
   mp.te_amplitude = 0.0;
   mp.friction = (gd_friction_params){
       .model = "constant", .coefficient = 0.05, .oil_viscosity = 0.0, .roughness = 0.0};
   gd_test_case c;
-  gd_test_case_make(&c, &pp, &sp, &mp);
+  gd_test_paper_case(&c, 0.0, &mp);
   double y[GD_MODEL_DIM];
-  gd_point pt = run_point(c.model, 300.0, 40, 20, y);
+  gd_point pt = gd_test_steady_point(c.model, 300.0, 40, 20, NULL, NULL, y);
   const double loss_niemann = 0.05 * 0.0986516774;
   print_message("constant mu 0.05, 300 rpm: eta = %.6f (Niemann %.6f), P_f = %.3f W, "
                 "Kv = %.4f\n",
@@ -135,18 +114,16 @@ static void test_constant_vs_niemann(void **state) {
  * quasi-static one, which is checked as such (loss > 1.1 × estimate). */
 static void test_xu_kahraman_efficiency(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = GD_TEST_RAMP};
   gd_model_params mp = gd_test_model_params();
   mp.friction = (gd_friction_params){
       .model = "xu_kahraman", .coefficient = 0.0, .oil_viscosity = 10e-3, .roughness = 0.5e-6};
   gd_test_case c;
-  gd_test_case_make(&c, &pp, &sp, &mp);
+  gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
   const double rpm[2] = {1000.0, 3000.0};
   const double loss_qs[2] = {0.0016892, 0.0015125};
   for (int i = 0; i < 2; ++i) {
     double y[GD_MODEL_DIM];
-    gd_point pt = run_point(c.model, rpm[i], 40, 20, y);
+    gd_point pt = gd_test_steady_point(c.model, rpm[i], 40, 20, NULL, NULL, y);
     print_message("xu_kahraman %g rpm: eta = %.6f, P_f = %.2f W, Kv = %.4f\n", rpm[i],
                   pt.mesh_efficiency, pt.friction_power_loss, pt.dynamic_factor);
     assert_true(pt.mesh_efficiency > 0.995 && pt.mesh_efficiency < 0.9995);

@@ -211,11 +211,7 @@ static void sweep_summary(gd_test_case *c, double w0, double *kv_up, double *kv_
   p.points = 22;
   p.steady.settle_cycles = 80;
   p.steady.record_cycles = 20;
-  gd_sweep_result *r = NULL;
-  gd_error err;
-  if (gd_sweep_run(c->model, &p, NULL, NULL, &r, &err) != GD_OK) {
-    fail_msg("sweep: %s", err.message);
-  }
+  gd_sweep_result *r = gd_test_sweep(c->model, &p);
   *kv_up = *kv_down = *band = 0.0;
   for (unsigned i = 0; i < r->n; ++i) {
     const double a = r->up[i].dynamic_factor, b = r->down[i].dynamic_factor;

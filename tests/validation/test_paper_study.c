@@ -34,11 +34,7 @@ static study run(const gd_pair_params *pp) {
   p.points = 60;
   p.steady.settle_cycles = 120;
   p.steady.record_cycles = 40;
-  gd_sweep_result *r = NULL;
-  gd_error err;
-  if (gd_sweep_run(c.model, &p, NULL, NULL, &r, &err) != GD_OK) {
-    fail_msg("sweep: %s", err.message);
-  }
+  gd_sweep_result *r = gd_test_sweep(c.model, &p);
   for (unsigned i = 0; i < r->n; ++i) {
     out.kv_max_up = fmax(out.kv_max_up, r->up[i].dynamic_factor);
   }

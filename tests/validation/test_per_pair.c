@@ -28,11 +28,6 @@
  * is 1.5e-13 (rectangular) / 7.6e-7 (ramps). 5e-4 is 10x inside the issue's 0.5 %. */
 #define GD_REDUCTION_TOL 5e-4
 
-static gd_stiffness_params iso(double ramp) {
-  gd_stiffness_params sp = {.model = "iso6336", .ramp = ramp};
-  return sp;
-}
-
 static void run_sweep(gd_model *m, double from_rpm, double to_rpm, unsigned points,
                       gd_sweep_result **out) {
   gd_sweep_params p = gd_sweep_params_default();
@@ -43,22 +38,16 @@ static void run_sweep(gd_model *m, double from_rpm, double to_rpm, unsigned poin
   p.down = 0;
   p.steady.settle_cycles = 60;
   p.steady.record_cycles = 30;
-  gd_error err;
-  gd_status st = gd_sweep_run(m, &p, NULL, NULL, out, &err);
-  if (st != GD_OK) {
-    fail_msg("sweep: %s", err.message);
-  }
+  *out = gd_test_sweep(m, &p);
 }
 
 static void check_reduction(double ramp, double te_um) {
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = iso(ramp);
   gd_model_params mp = gd_test_model_params();
   mp.te_amplitude = te_um * 1e-6;
   gd_test_case lumped, pairs;
-  gd_test_case_make(&lumped, &pp, &sp, &mp);
+  gd_test_paper_case(&lumped, ramp, &mp);
   mp.contact_model = GD_CONTACT_MODEL_PER_PAIR;
-  gd_test_case_make(&pairs, &pp, &sp, &mp);
+  gd_test_paper_case(&pairs, ramp, &mp);
   gd_sweep_result *a = NULL, *b = NULL;
   /* through the main resonance (≈ 4100 rpm for this pair) */
   run_sweep(lumped.model, 2500.0, 5500.0, 7, &a);
@@ -100,12 +89,10 @@ static void test_reduces_to_lumped_rectangular(void **state) {
 
 static void test_pair_sum_and_force_balance(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = iso(GD_TEST_RAMP);
   gd_model_params mp = gd_test_model_params();
   mp.contact_model = GD_CONTACT_MODEL_PER_PAIR;
   gd_test_case c;
-  gd_test_case_make(&c, &pp, &sp, &mp);
+  gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
   gd_model_set_operating_point(c.model, 1000.0 * GD_TEST_RPM, 0.0);
   const double fm = gd_model_mesh_frequency(c.model);
   double y[GD_MODEL_DIM];
@@ -165,8 +152,6 @@ static double mean_load(const tooth_loads *tl, int i) {
 
 static void test_early_tooth_carries_more(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = iso(GD_TEST_RAMP);
   gd_model_params mp = gd_test_model_params();
   mp.te_amplitude = 0.0;
   mp.contact_model = GD_CONTACT_MODEL_PER_PAIR;
@@ -176,7 +161,7 @@ static void test_early_tooth_carries_more(void **state) {
   mp.pitch_error[GD_PINION] = e1;
   mp.n_pitch_error[GD_PINION] = 49;
   gd_test_case c;
-  gd_test_case_make(&c, &pp, &sp, &mp);
+  gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
   assert_int_equal(gd_model_repeat_cycles(c.model), 49);
   gd_model_set_operating_point(c.model, 100.0 * GD_TEST_RPM, 0.0);
   const double fm = gd_model_mesh_frequency(c.model);
@@ -247,8 +232,6 @@ static double dte_line(const double *dte, size_t n, unsigned cycles, double orde
 
 static void test_pitch_error_once_per_revolution(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = iso(GD_TEST_RAMP);
   double e1[49] = {0.0};
   e1[7] = 5e-6;
   double lines[2];
@@ -261,7 +244,7 @@ static void test_pitch_error_once_per_revolution(void **state) {
       mp.n_pitch_error[GD_PINION] = 49;
     }
     gd_test_case c;
-    gd_test_case_make(&c, &pp, &sp, &mp);
+    gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
     gd_steady_params st = gd_steady_params_default();
     st.settle_cycles = 98;
     st.record_cycles = 49;
@@ -299,28 +282,15 @@ static void test_pitch_error_once_per_revolution(void **state) {
  * (GD_REDUCTION_TOL, and 1e-6 absolute on η ≈ 0.99). µ = 0.05 constant, 1500 rpm. */
 static void test_friction_reduces_to_lumped(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = iso(GD_TEST_RAMP);
   gd_point pt[2];
   for (int k = 0; k < 2; ++k) {
     gd_model_params mp = gd_test_model_params();
     mp.friction = (gd_friction_params){"constant", 0.05, 0.0, 0.0};
     mp.contact_model = k == 0 ? GD_CONTACT_MODEL_LUMPED : GD_CONTACT_MODEL_PER_PAIR;
     gd_test_case c;
-    gd_test_case_make(&c, &pp, &sp, &mp);
-    gd_steady_params st = gd_steady_params_default();
-    st.settle_cycles = 60;
-    st.record_cycles = 20;
-    const double speed = 1500.0 * GD_TEST_RPM;
+    gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
     double y[GD_MODEL_DIM];
-    double phase = 0.0;
-    gd_model_set_operating_point(c.model, speed, phase);
-    gd_model_static_state(c.model, y);
-    gd_error err;
-    gd_status s = gd_steady_state(c.model, &st, speed, y, &phase, NULL, NULL, NULL, &pt[k], &err);
-    if (s != GD_OK) {
-      fail_msg("%s", err.message);
-    }
+    pt[k] = gd_test_steady_point(c.model, 1500.0, 60, 20, NULL, NULL, y);
     gd_test_case_free(&c);
   }
   print_message("friction: Kv %.9f / %.9f, efficiency %.9f / %.9f\n", pt[0].dynamic_factor,
@@ -337,7 +307,7 @@ static void test_friction_reduces_to_lumped(void **state) {
 static void test_back_flank_law(void **state) {
   (void)state;
   gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = iso(GD_TEST_RAMP);
+  gd_stiffness_params sp = gd_test_iso6336(GD_TEST_RAMP);
   gd_model_params mp = gd_test_model_params();
   mp.te_amplitude = 0.0;
   mp.contact_model = GD_CONTACT_MODEL_PER_PAIR;
@@ -370,24 +340,19 @@ static void test_back_flank_law(void **state) {
  * model's order (within 30 %: the back phasing differs, by design). */
 static void test_sweep_with_back_contact(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = iso(GD_TEST_RAMP);
   gd_sweep_result *r[2] = {NULL, NULL};
   for (int k = 0; k < 2; ++k) {
     gd_model_params mp = gd_test_model_params();
     mp.contact_model = k == 0 ? GD_CONTACT_MODEL_LUMPED : GD_CONTACT_MODEL_PER_PAIR;
     gd_test_case c;
-    gd_test_case_make(&c, &pp, &sp, &mp);
+    gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
     gd_sweep_params p = gd_sweep_params_default();
     p.from_speed = 1500.0 * GD_TEST_RPM;
     p.to_speed = 4500.0 * GD_TEST_RPM;
     p.points = 7;
     p.steady.settle_cycles = 60;
     p.steady.record_cycles = 30;
-    gd_error err;
-    if (gd_sweep_run(c.model, &p, NULL, NULL, &r[k], &err) != GD_OK) {
-      fail_msg("sweep: %s", err.message);
-    }
+    r[k] = gd_test_sweep(c.model, &p);
     gd_test_case_free(&c);
   }
   double back = 0.0, kv[2] = {0.0, 0.0};
@@ -412,7 +377,7 @@ static void test_sweep_with_back_contact(void **state) {
  * the backlash j_n shifts it by +j_n / (2 p_b) (both gears thinned alike, 1e-12). */
 static void test_back_offset(void **state) {
   (void)state;
-  gd_stiffness_params sp = iso(0.0);
+  gd_stiffness_params sp = gd_test_iso6336(0.0);
   gd_model_params mp = gd_test_model_params();
   mp.contact_model = GD_CONTACT_MODEL_PER_PAIR;
   gd_pair_params pp = gd_test_paper_pair();
@@ -443,8 +408,6 @@ static void test_back_offset(void **state) {
  * otherwise, as the review found) or whole excitation periods. */
 static void test_record_periods(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_stiffness_params sp = iso(GD_TEST_RAMP);
   double e1[49] = {0.0}, e2[51] = {0.0};
   e1[3] = 2e-6;
   e2[7] = -3e-6;
@@ -461,7 +424,7 @@ static void test_record_periods(void **state) {
     mp.pitch_error[GD_GEAR] = cases[i].gear ? e2 : NULL;
     mp.n_pitch_error[GD_GEAR] = cases[i].gear ? 51 : 0;
     gd_test_case c;
-    gd_test_case_make(&c, &pp, &sp, &mp);
+    gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
     assert_int_equal(gd_model_repeat_cycles(c.model), cases[i].repeat);
     gd_steady_params st = gd_steady_params_default();
     st.record_cycles = 10;

@@ -25,21 +25,11 @@ static void test_low_speed_limit(void **state) {
   mp.te_amplitude = 0.0;
   gd_test_case c;
   gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
-  gd_steady_params st = gd_steady_params_default();
-  st.settle_cycles = 20;
-  st.record_cycles = 10;
   const double rpm[] = {200.0, 50.0, 10.0};
   double prev = INFINITY;
   for (size_t i = 0; i < sizeof rpm / sizeof rpm[0]; ++i) {
     double y[GD_MODEL_DIM];
-    double phase = 0.0;
-    gd_model_set_operating_point(c.model, rpm[i] * GD_TEST_RPM, phase);
-    gd_model_static_state(c.model, y);
-    gd_point pt;
-    gd_error err;
-    gd_status s = gd_steady_state(c.model, &st, rpm[i] * GD_TEST_RPM, y, &phase, NULL, NULL,
-                                  NULL, &pt, &err);
-    assert_int_equal(s, GD_OK);
+    const gd_point pt = gd_test_steady_point(c.model, rpm[i], 20, 10, NULL, NULL, y);
     print_message("%6.1f rpm: Kv = %.6f\n", rpm[i], pt.dynamic_factor);
     assert_true(pt.dynamic_factor >= 1.0 - 1e-6);
     assert_true(pt.dynamic_factor - 1.0 <= prev + 1e-9);
@@ -61,12 +51,7 @@ static void test_resonance_hysteresis(void **state) {
   p.points = 41;
   p.steady.settle_cycles = 100;
   p.steady.record_cycles = 30;
-  gd_sweep_result *r = NULL;
-  gd_error err;
-  gd_status s = gd_sweep_run(c.model, &p, NULL, NULL, &r, &err);
-  if (s != GD_OK) {
-    fail_msg("sweep: %s", err.message);
-  }
+  gd_sweep_result *r = gd_test_sweep(c.model, &p);
   double max_diff = 0.0, max_loss = 0.0, kv_max = 0.0;
   for (unsigned i = 0; i < r->n; ++i) {
     const double a = r->up[i].dynamic_factor, b = r->down[i].dynamic_factor;
@@ -98,12 +83,7 @@ static void test_full_sweep_rectangular(void **state) {
   gd_test_paper_case(&c, 0.0, &mp);
   gd_sweep_params p = gd_sweep_params_default(); /* 100…9000 rpm, 200 points, 200 + 100 */
   p.down = 0;
-  gd_sweep_result *r = NULL;
-  gd_error err;
-  gd_status s = gd_sweep_run(c.model, &p, NULL, NULL, &r, &err);
-  if (s != GD_OK) {
-    fail_msg("sweep: %s", err.message);
-  }
+  gd_sweep_result *r = gd_test_sweep(c.model, &p);
   for (unsigned i = 0; i < r->n; ++i) {
     assert_true(r->up[i].dynamic_factor > 0.5 && r->up[i].dynamic_factor < 20.0);
     assert_true(r->up[i].dte_pp < 1e-3);

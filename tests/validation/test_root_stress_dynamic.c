@@ -10,15 +10,6 @@
 
 #define TORQUE 500.0 /* N·m */
 
-static double nominal(const gd_pair *pair, int gear) {
-  gd_error err;
-  const double r1 = gd_pair_get_geom(pair)->gear[GD_PINION].pitch_radius;
-  double s = 0.0;
-  assert_int_equal(gd_root_stress_nominal(pair, gear, GD_LOAD_OUTER_SINGLE, TORQUE / r1, &s, &err),
-                   GD_OK);
-  return s;
-}
-
 /* Independent root stress of the samples: shares k_j / Σ k from the stiffness model, the
  * contact position s_j = s_SAP + a_j p_b computed here from the pair geometry, the critical
  * sections and gd_root_section_stress directly (no table, no side selection: the samples
@@ -84,24 +75,6 @@ static void indep_init(indep *d, const gd_test_case *c) {
   d->fs = gd_model_static_force(c->model);
 }
 
-/* One steady-state point from the static state. */
-static gd_point run_point(gd_test_case *c, double rpm, unsigned settle, unsigned record, indep *d) {
-  gd_steady_params sp = gd_steady_params_default();
-  sp.settle_cycles = settle;
-  sp.record_cycles = record;
-  double y[GD_MODEL_DIM], phase = 0.0;
-  gd_model_set_operating_point(c->model, rpm * GD_TEST_RPM, 0.0);
-  gd_model_static_state(c->model, y);
-  gd_point pt;
-  gd_error err;
-  gd_status st = gd_steady_state(c->model, &sp, rpm * GD_TEST_RPM, y, &phase,
-                                 d != NULL ? indep_sample : NULL, d, NULL, &pt, &err);
-  if (st != GD_OK) {
-    fail_msg("steady state at %g rpm: %s", rpm, err.message);
-  }
-  return pt;
-}
-
 /* Quasi-static (10 rpm, no TE): the mesh force is F_s wherever the stiffness is smooth, so
  * the largest root stress is σ_F0 at the outer point of single contact. With the default
  * ramp (0.1) the force stays within K_v − 1 = 0.5 % of F_s: σ_max / σ_F0 within 1 %. With
@@ -123,10 +96,12 @@ static void test_quasi_static(void **state) {
     gd_stiffness_params sp = {.model = "iso6336", .ramp = ramps[r], .torque = TORQUE};
     gd_test_case c;
     gd_test_case_make(&c, &pp, &sp, &mp);
-    const double s0[2] = {nominal(c.pair, GD_PINION), nominal(c.pair, GD_GEAR)};
+    const double s0[2] = {gd_test_nominal_root_stress(c.pair, GD_PINION, TORQUE),
+                          gd_test_nominal_root_stress(c.pair, GD_GEAR, TORQUE)};
     indep d;
     indep_init(&d, &c);
-    const gd_point pt = run_point(&c, 10.0, 4, 6, &d);
+    double y[GD_MODEL_DIM];
+    const gd_point pt = gd_test_steady_point(c.model, 10.0, 4, 6, indep_sample, &d, y);
     print_message("10 rpm, ramp %.2f: K_v = %.6f, sigma_max = %.4f / %.4f MPa, "
                   "sigma_max/sigma_F0 = %.6f / %.6f (pinion / gear)\n",
                   ramps[r], pt.dynamic_factor, pt.max_root_stress_pinion * 1e-6,
@@ -186,13 +161,16 @@ static void test_resonance(void **state) {
   }
   gd_root_track_destroy(&t);
   const double fs = gd_model_static_force(c.model);
-  const double s0[2] = {nominal(c.pair, GD_PINION), nominal(c.pair, GD_GEAR)};
+  const double s0[2] = {gd_test_nominal_root_stress(c.pair, GD_PINION, TORQUE),
+                        gd_test_nominal_root_stress(c.pair, GD_GEAR, TORQUE)};
   const double res_rpm = gd_model_main_resonance_speed(c.model) / GD_TEST_RPM;
   const double ratios[] = {0.5, 0.9, 1.0, 1.1};
   for (size_t i = 0; i < sizeof ratios / sizeof ratios[0]; ++i) {
     indep d;
     indep_init(&d, &c);
-    const gd_point pt = run_point(&c, ratios[i] * res_rpm, 60, 20, &d);
+    double y[GD_MODEL_DIM];
+    const gd_point pt =
+        gd_test_steady_point(c.model, ratios[i] * res_rpm, 60, 20, indep_sample, &d, y);
     const double kv = pt.dynamic_factor;
     const double sig[2] = {pt.max_root_stress_pinion, pt.max_root_stress_gear};
     print_message("%.0f rpm (%.2f x main resonance): K_v = %.4f, sigma_max = %.2f / %.2f MPa, "
