@@ -27,6 +27,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML    REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 pkg_check_modules(PLPLOT  REQUIRED IMPORTED_TARGET plplot)
+pkg_check_modules(CAIRO   REQUIRED IMPORTED_TARGET cairo cairo-svg)
+pkg_check_modules(LIBPNG  REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(CMOCKA  REQUIRED IMPORTED_TARGET cmocka)
 pkg_check_modules(FFTW3   REQUIRED IMPORTED_TARGET fftw3)
 find_package(OpenMP REQUIRED COMPONENTS C)
@@ -49,7 +51,7 @@ target_include_directories(geardyn PUBLIC ${CMAKE_SOURCE_DIR}/include
 target_compile_options(geardyn PRIVATE ${GD_WARN})
 target_compile_definitions(geardyn PRIVATE GD_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(geardyn PUBLIC PkgConfig::YAML PkgConfig::JANSSON PkgConfig::PLPLOT
-                      PkgConfig::FFTW3 OpenMP::OpenMP_C m)
+                      PkgConfig::CAIRO PkgConfig::LIBPNG PkgConfig::FFTW3 OpenMP::OpenMP_C m)
 
 file(GLOB GD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/geardyn/*.c)
 add_executable(geardyn-cli ${GD_CLI_SOURCES})

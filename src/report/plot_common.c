@@ -22,6 +22,8 @@
 typedef struct {
   unsigned char r, g, b;
 } rgb;
+/** Largest 8-bit colour component (cairo takes components in 0 … 1). */
+#define GD_PLOT_RGB_MAX 255.0
 
 /* Background, text, grid, reference, shading, legend background, then the ten
  * colour-blind-aware "tab10" colours of matplotlib/Tableau (blue, orange, green, red, purple,
@@ -37,27 +39,24 @@ int gd_plot_series_colour(size_t i) {
 }
 
 /* Must be called with the lock held. */
-static int devices_present(void) {
+static int device_present(void) {
   const char *menu[GD_PLOT_MAX_DEVICES];
   const char *names[GD_PLOT_MAX_DEVICES];
   const char **pm = menu, **pn = names;
   int n = GD_PLOT_MAX_DEVICES;
   plgDevs(&pm, &pn, &n);
-  int png = 0, svg = 0;
   for (int i = 0; i < n && i < GD_PLOT_MAX_DEVICES; ++i) {
-    if (names[i] == NULL) {
-      continue;
+    if (names[i] != NULL && strcmp(names[i], GD_PLOT_DEVICE) == 0) {
+      return 1;
     }
-    png = png || strcmp(names[i], "pngcairo") == 0;
-    svg = svg || strcmp(names[i], "svgcairo") == 0;
   }
-  return png && svg;
+  return 0;
 }
 
 int gd_plot_available(void) {
   int ok;
 #pragma omp critical(gd_plplot)
-  ok = devices_present();
+  ok = device_present();
   return ok;
 }
 
@@ -72,9 +71,9 @@ static void set_palette(void) {
   plscmap0(r, g, b, GD_PLOT_N_COLOURS);
 }
 
-/* One device, one file; called with the lock held. Returns the PLplot error flag. */
-static int render_one(const char *device, const char *file, gd_plot_draw_fn draw,
-                      const void *ctx, char *msg) {
+/* draw(ctx) onto cr through a fresh PLplot stream of the extcairo device; called with the
+ * lock held. Returns the PLplot error flag. */
+static int draw_page(cairo_t *cr, gd_plot_draw_fn draw, const void *ctx, char *msg) {
   PLINT old = 0, strm = 0, code = 0;
   plgstrm(&old);
   plmkstrm(&strm);
@@ -83,12 +82,17 @@ static int render_one(const char *device, const char *file, gd_plot_draw_fn draw
     return 1;
   }
   plsError(&code, msg);
-  plsdev(device);
-  plsfnam(file);
+  plsdev(GD_PLOT_DEVICE);
   plspage(0.0, 0.0, GD_PLOT_WIDTH_PX, GD_PLOT_HEIGHT_PX, 0, 0);
   set_palette();
   plinit();
   if (code == 0) {
+    /* extcairo leaves the background to the caller (the file devices paint colour 0) */
+    const rgb bg = GD_PALETTE[GD_PC_BG];
+    cairo_set_source_rgb(cr, bg.r / GD_PLOT_RGB_MAX, bg.g / GD_PLOT_RGB_MAX,
+                         bg.b / GD_PLOT_RGB_MAX);
+    cairo_paint(cr);
+    pl_cmd(PLESC_DEVINIT, cr);
     pladv(0);
     plschr(0.0, GD_PLOT_CHAR_SCALE);
     draw(ctx);
@@ -98,58 +102,56 @@ static int render_one(const char *device, const char *file, gd_plot_draw_fn draw
   return code != 0;
 }
 
+/* PLplot messages start with a newline and end with one: trimmed in place. */
+static const char *trim_newlines(char *m) {
+  while (*m == '\n') {
+    ++m;
+  }
+  size_t len = strlen(m);
+  while (len > 0 && m[len - 1] == '\n') {
+    m[--len] = '\0';
+  }
+  return m;
+}
+
 gd_status gd_plot_render(const char *path_noext, gd_plot_draw_fn draw, const void *ctx,
                          gd_error *err) {
-  static const char *const devices[2] = {"pngcairo", "svgcairo"};
-  static const char *const exts[2] = {".png", ".svg"};
   if (path_noext == NULL || path_noext[0] == '\0') {
     return gd_error_set(err, GD_EINVAL, "plot: empty output path");
   }
-  gd_status st = GD_OK;
-  char path[GD_OUT_PATH_SIZE];
-  for (int i = 0; i < 2 && st == GD_OK; ++i) {
-    int n = snprintf(path, sizeof path, "%s%s", path_noext, exts[i]);
-    if (n < 0 || (size_t)n >= sizeof path) {
-      st = gd_error_set(err, GD_EIO, "%.200s...: path too long", path_noext);
-      break;
-    }
-    /* Reserve the temporary file ourselves: if PLplot could not open it, plexit() would end
-     * the process. PLplot then reopens (truncates) it. */
-    gd_out_file f;
-    st = gd_out_file_open(&f, path, 0, err);
-    if (st != GD_OK) {
-      break;
-    }
-    int failed = 0, present = 0;
-    char msg[GD_PLOT_ERRMSG_SIZE] = "";
+  char png[GD_OUT_PATH_SIZE], svg[GD_OUT_PATH_SIZE];
+  int n1 = snprintf(png, sizeof png, "%s.png", path_noext);
+  int n2 = snprintf(svg, sizeof svg, "%s.svg", path_noext);
+  if (n1 < 0 || (size_t)n1 >= sizeof png || n2 < 0 || (size_t)n2 >= sizeof svg) {
+    return gd_error_set(err, GD_EIO, "%.200s...: path too long", path_noext);
+  }
+  /* geardyn opens the files, not PLplot (extcairo writes none): an unwritable folder is an
+   * error returned here, never PLplot's plexit(). */
+  gd_plot_page *page = NULL;
+  gd_status st = gd_plot_page_open(&page, png, svg, err);
+  if (st != GD_OK) {
+    return st;
+  }
+  int failed = 0, present = 0;
+  char msg[GD_PLOT_ERRMSG_SIZE] = "";
 #pragma omp critical(gd_plplot)
-    {
-      /* checked before plinit: without the device plinit() prompts on stdin and exits */
-      present = devices_present();
-      if (present) {
-        failed = render_one(devices[i], f.tmp, draw, ctx, msg);
-      }
-    }
-    if (!present) {
-      gd_out_file_abort(&f);
-      st = gd_error_set(err, GD_EIO, "%s: " GD_PLOT_NO_DRIVER_MSG, path);
-    } else if (failed) {
-      gd_out_file_abort(&f);
-      /* PLplot messages start with a newline and end with one: trim */
-      char *m = msg;
-      while (*m == '\n') {
-        ++m;
-      }
-      size_t len = strlen(m);
-      while (len > 0 && m[len - 1] == '\n') {
-        m[--len] = '\0';
-      }
-      st = gd_error_set(err, GD_EIO, "%s: PLplot error: %s", path, m);
-    } else {
-      st = gd_out_file_commit(&f, err);
+  {
+    /* checked before plinit: without the device plinit() prompts on stdin and exits */
+    present = device_present();
+    if (present) {
+      failed = draw_page(gd_plot_page_context(page), draw, ctx, msg);
     }
   }
-  return st;
+  if (!present) {
+    gd_plot_page_destroy(&page);
+    return gd_error_set(err, GD_EIO, "%s: " GD_PLOT_NO_DRIVER_MSG, png);
+  }
+  if (failed) {
+    gd_plot_page_destroy(&page);
+    return gd_error_set(err, GD_EIO, "%s: PLplot error: %s", png, trim_newlines(msg));
+  }
+  /* the page is cairo's alone now: the files are encoded without the PLplot lock */
+  return gd_plot_page_commit(&page, err);
 }
 
 void gd_plot_pad_range(double *lo, double *hi, double pad_lo, double pad_hi) {

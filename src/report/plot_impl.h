@@ -5,13 +5,16 @@
  * named lock of libgomp, which also serializes plain pthreads). Each plot uses a fresh
  * stream (plmkstrm … plend1) and restores the caller's current stream afterwards, so a
  * program that uses PLplot itself is not disturbed — as long as it does not call PLplot
- * concurrently from another thread outside that critical section.
+ * concurrently from another thread outside that critical section. PLplot draws onto a
+ * cairo page of geardyn's own (plot_page.c), which is encoded as PNG and SVG after the
+ * lock is released (cairo and libpng are thread-safe for separate objects).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef GD_REPORT_PLOT_IMPL_H
 #define GD_REPORT_PLOT_IMPL_H
 
 #include "geardyn/gd_report.h"
 
+#include <cairo.h>
 #include <plplot.h>
 #include <stddef.h>
 
@@ -19,6 +22,8 @@
  *  report at full width. */
 #define GD_PLOT_WIDTH_PX 1200
 #define GD_PLOT_HEIGHT_PX 800
+/** PLplot device: draws onto a cairo context of ours (plot_page.c), once per plot. */
+#define GD_PLOT_DEVICE "extcairo"
 /** Message when the cairo devices are missing (Debian: plplot-driver-cairo is only
  *  "suggested" by libplplot-dev, see shared/notes/debian-deps.md). */
 #define GD_PLOT_NO_DRIVER_MSG "PLplot cairo driver not found: install plplot-driver-cairo"
@@ -47,10 +52,25 @@ int gd_plot_series_colour(size_t i);
 /** Draws one page into the current stream (inside the lock). */
 typedef void (*gd_plot_draw_fn)(const void *ctx);
 
-/** Renders draw(ctx) to path_noext.png (pngcairo) and path_noext.svg (svgcairo), each
- *  written under a temporary name and renamed when complete. Takes the PLplot lock. */
+/** Renders draw(ctx) once (under the PLplot lock) and writes it to path_noext.png and
+ *  path_noext.svg, each under a temporary name and renamed when complete. */
 gd_status gd_plot_render(const char *path_noext, gd_plot_draw_fn draw, const void *ctx,
                          gd_error *err);
+
+/** The page PLplot draws on (plot_page.c): one drawing, written as PNG and as SVG. */
+typedef struct gd_plot_page gd_plot_page;
+/** Reserves the temporary SVG file next to svg_path and sets up the surfaces; *out is
+ *  owned by the caller (gd_plot_page_commit or gd_plot_page_destroy). */
+gd_status gd_plot_page_open(gd_plot_page **out, const char *png_path, const char *svg_path,
+                            gd_error *err);
+/** The cairo context to draw on (GD_PLOT_WIDTH_PX × GD_PLOT_HEIGHT_PX, origin top left);
+ *  owned by the page, valid until commit or destroy. */
+cairo_t *gd_plot_page_context(gd_plot_page *page);
+/** Writes png_path (8-bit RGB) and svg_path, each atomically, and destroys the page
+ *  (*page = NULL) whatever the outcome. */
+gd_status gd_plot_page_commit(gd_plot_page **page, gd_error *err);
+/** Discards the page and its temporary file; NULL-safe, sets *page = NULL. */
+void gd_plot_page_destroy(gd_plot_page **page);
 
 /** Viewport, window and grid (drawn first, under the data). With log_y the y window is in
  *  log10 units (ymin, ymax > 0 given in data units). */

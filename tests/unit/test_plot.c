@@ -1,7 +1,12 @@
 /* Plots (gd_plot_*): a sweep plot, a comparison and an xy plot are produced as PNG and SVG.
  * Checks: the PNG signature (ISO/IEC 15948 §5.2: 89 50 4E 47 0D 0A 1A 0A), a size > 10 kB
- * (a 1200 × 800 plot with curves, text and fills; an empty or failed page is ~3 kB), the SVG
- * root element, no temporary files left, GD_EIO (not a crash) for an unwritable folder.
+ * (a 1200 × 800 plot with curves, text and fills; an empty or failed page is ~3 kB); the PNG
+ * read back whole by libpng (every chunk CRC and the zlib stream are checked on the way) as
+ * 1200 × 800 8-bit RGB without alpha (docs/output.md, "Plots"), white in the corners (the
+ * background) and with pixels of exactly the first series colour, tab10 blue (31, 119, 180),
+ * which every plot here draws a curve in (a swapped red/blue channel order or a wrong
+ * un-premultiplication would leave none); the SVG root element with the page size in pt and
+ * the closing tag; no temporary files left; GD_EIO (not a crash) for an unwritable folder.
  * The data are synthetic: a linear single-degree-of-freedom amplification
  * 1 + 0.8 / sqrt((1 − r²)² + (2ζr)²) with r = n / n_res (closed form), and a down sweep
  * shifted to mimic hysteresis.
@@ -17,6 +22,7 @@
 
 #include <dirent.h>
 #include <math.h>
+#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,6 +35,12 @@
 #define RAD_S_PER_RPM (2.0 * PI / 60.0)
 /** Minimum size of a real plot, bytes (see header comment). */
 #define MIN_PLOT_BYTES 10000L
+/** Page size of every plot, px (PNG) and pt (SVG): docs/output.md, "Plots". */
+#define PLOT_W 1200u
+#define PLOT_H 800u
+/** Fewest pixels of exactly the first series colour: a curve ~3 px wide across the ~1000 px
+ *  wide frame gives thousands (anti-aliased edges aside). */
+#define MIN_SERIES_PIXELS 500u
 #define NPTS 180u
 
 static char g_root[512];
@@ -52,6 +64,33 @@ static long file_size(const char *path) {
   return stat(path, &st) == 0 ? (long)st.st_size : -1;
 }
 
+/* The PNG decoded by libpng (simplified API: it reads every chunk and the whole image). */
+static void check_png_pixels(const char *path) {
+  png_image img;
+  memset(&img, 0, sizeof img);
+  img.version = PNG_IMAGE_VERSION;
+  assert_true(png_image_begin_read_from_file(&img, path));
+  assert_int_equal(img.width, PLOT_W);
+  assert_int_equal(img.height, PLOT_H);
+  assert_true((img.format & PNG_FORMAT_FLAG_COLOR) != 0);
+  assert_true((img.format & PNG_FORMAT_FLAG_ALPHA) == 0);
+  img.format = PNG_FORMAT_RGB;
+  size_t n = (size_t)PNG_IMAGE_SIZE(img);
+  assert_int_equal(n, (size_t)PLOT_W * PLOT_H * 3);
+  unsigned char *px = malloc(n);
+  assert_non_null(px);
+  assert_true(png_image_finish_read(&img, NULL, px, 0, NULL));
+  static const unsigned char white[3] = {255, 255, 255}, blue[3] = {31, 119, 180};
+  assert_memory_equal(px, white, 3);
+  assert_memory_equal(px + n - 3, white, 3);
+  size_t n_blue = 0;
+  for (size_t i = 0; i < n; i += 3) {
+    n_blue += memcmp(px + i, blue, 3) == 0;
+  }
+  assert_true(n_blue >= MIN_SERIES_PIXELS);
+  free(px);
+}
+
 static void check_png_svg(const char *noext) {
   char p[1024];
   snprintf(p, sizeof p, "%s.png", noext);
@@ -63,6 +102,7 @@ static void check_png_svg(const char *noext) {
   static const unsigned char png_sig[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
   assert_memory_equal(sig, png_sig, 8);
   assert_true(file_size(p) > MIN_PLOT_BYTES);
+  check_png_pixels(p);
 
   snprintf(p, sizeof p, "%s.svg", noext);
   long n = file_size(p);
@@ -74,7 +114,12 @@ static void check_png_svg(const char *noext) {
   assert_int_equal(fread(buf, 1, (size_t)n, fp), (size_t)n);
   fclose(fp);
   buf[n] = '\0';
-  assert_non_null(strstr(buf, "<svg"));
+  const char *root = strstr(buf, "<svg");
+  assert_non_null(root);
+  char size_attr[64];
+  snprintf(size_attr, sizeof size_attr, "width=\"%upt\" height=\"%upt\"", PLOT_W, PLOT_H);
+  assert_non_null(strstr(root, size_attr));
+  assert_non_null(strstr(root, "</svg>"));
   free(buf);
 }
 
