@@ -32,6 +32,7 @@ pkg_check_modules(LIBPNG  REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(CMOCKA  REQUIRED IMPORTED_TARGET cmocka)
 pkg_check_modules(FFTW3   REQUIRED IMPORTED_TARGET fftw3)
 find_package(OpenMP REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
 
 # libgeardyn: numerical core + io + report. Sources are picked up per module folder,
 # so adding a file to a module needs no edit here.
@@ -58,7 +59,7 @@ add_executable(geardyn-cli ${GD_CLI_SOURCES})
 set_target_properties(geardyn-cli PROPERTIES OUTPUT_NAME geardyn)
 target_compile_options(geardyn-cli PRIVATE ${GD_WARN})
 target_compile_definitions(geardyn-cli PRIVATE GD_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(geardyn-cli PRIVATE geardyn)
+target_link_libraries(geardyn-cli PRIVATE geardyn Threads::Threads)
 
 enable_testing()
 add_subdirectory(tests)

@@ -95,8 +95,16 @@ gd_status gd_write_sweep_summary(const char *path, const gd_config *cfg, const g
                                  double run_time_s, gd_error *err);
 
 /* ---- plots --------------------------------------------------------------------------- */
-/** True if PLplot has the pngcairo and svgcairo devices (plplot-driver-cairo). */
+/** True if PLplot has its cairo devices (plplot-driver-cairo; geardyn draws with
+ *  extcairo). */
 int gd_plot_available(void);
+
+/** Optional: the one-time set-up of plotting in a process — PLplot's cairo driver,
+ *  fontconfig's configuration, the fonts and glyphs of the plots — done ahead by drawing one
+ *  page that is not written. Otherwise the first plot pays it (~25 ms, bench/README.md).
+ *  Meant for an idle thread while the computation runs (`geardyn sweep` does that). Takes
+ *  the plotting lock; does nothing without the cairo driver. */
+void gd_plot_warm_up(void);
 
 /** sweep.png + sweep.svg from a path without extension ("out/sweep"): K_v against speed
  *  (rpm), up and down in two colours, main resonance and its 0.5/1.5/2 multiples marked,

@@ -154,6 +154,41 @@ gd_status gd_plot_render(const char *path_noext, gd_plot_draw_fn draw, const voi
   return gd_plot_page_commit(&page, err);
 }
 
+/* The warm-up page: the text sizes and markup of the plots (tick numbers, axis labels with
+ * sub- and superscripts, title, legend), so that their fonts are loaded. */
+static void draw_warm_up(const void *ctx) {
+  (void)ctx;
+  static const double x[2] = {0.0, 1.0}, y[2] = {0.0, 1.0};
+  gd_plot_frame(0.0, 1.0, 0.0, 1.0, 0);
+  plcol0(gd_plot_series_colour(0));
+  plwidth(GD_PLOT_LINE_WIDTH);
+  gd_plot_polyline(x, y, 2, 0);
+  gd_plot_axes(0, "speed (rpm) 0123456789", "K#dv#u = F#dmax#u / F#ds#u (-), #gs#dF#u (MPa)",
+               "warm-up: ×, ε, σ");
+  const gd_plot_legend_entry e[1] = {
+      {"main resonance 1× = 0 rpm", GD_PC_MARK, GD_PLOT_DASHED, GD_PLOT_THIN_WIDTH}};
+  gd_plot_legend(e, 1);
+}
+
+void gd_plot_warm_up(void) {
+  gd_plot_page *page = NULL;
+  if (gd_plot_page_open(&page, NULL, NULL, NULL) != GD_OK) {
+    return;
+  }
+  char msg[GD_PLOT_ERRMSG_SIZE] = "";
+  int drawn = 0;
+#pragma omp critical(gd_plplot)
+  {
+    if (device_present()) {
+      drawn = draw_page(gd_plot_page_context(page), draw_warm_up, NULL, msg) == 0;
+    }
+  }
+  if (drawn) {
+    gd_plot_page_rasterise(page); /* the glyph images the PNG will need */
+  }
+  gd_plot_page_destroy(&page);
+}
+
 void gd_plot_pad_range(double *lo, double *hi, double pad_lo, double pad_hi) {
   if (!isfinite(*lo) || !isfinite(*hi)) {
     *lo = 0.0;

@@ -60,7 +60,8 @@ gd_status gd_plot_render(const char *path_noext, gd_plot_draw_fn draw, const voi
 /** The page PLplot draws on (plot_page.c): one drawing, written as PNG and as SVG. */
 typedef struct gd_plot_page gd_plot_page;
 /** Reserves the temporary SVG file next to svg_path and sets up the surfaces; *out is
- *  owned by the caller (gd_plot_page_commit or gd_plot_page_destroy). */
+ *  owned by the caller (gd_plot_page_commit or gd_plot_page_destroy). With both paths NULL
+ *  a scratch page that writes nothing (gd_plot_warm_up). */
 gd_status gd_plot_page_open(gd_plot_page **out, const char *png_path, const char *svg_path,
                             gd_error *err);
 /** The cairo context to draw on (GD_PLOT_WIDTH_PX × GD_PLOT_HEIGHT_PX, origin top left);
@@ -69,6 +70,8 @@ cairo_t *gd_plot_page_context(gd_plot_page *page);
 /** Writes png_path (8-bit RGB) and svg_path, each atomically, and destroys the page
  *  (*page = NULL) whatever the outcome. */
 gd_status gd_plot_page_commit(gd_plot_page **page, gd_error *err);
+/** Rasterises the page as for the PNG, without writing it (fills cairo's glyph caches). */
+void gd_plot_page_rasterise(gd_plot_page *page);
 /** Discards the page and its temporary file; NULL-safe, sets *page = NULL. */
 void gd_plot_page_destroy(gd_plot_page **page);
 

@@ -58,35 +58,42 @@ static gd_status cairo_failure(gd_error *err, const char *path, cairo_status_t c
 gd_status gd_plot_page_open(gd_plot_page **out, const char *png_path, const char *svg_path,
                             gd_error *err) {
   *out = NULL;
-  size_t n = strlen(png_path);
+  size_t n = png_path != NULL ? strlen(png_path) : 0;
   if (n >= GD_OUT_PATH_SIZE) {
     return gd_error_set(err, GD_EIO, "%.200s...: path too long", png_path);
   }
   gd_plot_page *p = calloc(1, sizeof *p);
   if (p == NULL) {
-    return gd_error_set(err, GD_ENOMEM, "%s: out of memory", png_path);
+    return gd_error_set(err, GD_ENOMEM, "plot page: out of memory");
   }
-  memcpy(p->png_path, png_path, n + 1);
-  gd_status st = gd_out_file_open(&p->svg_file, svg_path, 1, err);
-  if (st != GD_OK) {
-    free(p);
-    return st;
-  }
-  p->svg_open = 1;
+  memcpy(p->png_path, png_path != NULL ? png_path : "", n + 1);
   const cairo_rectangle_t extents = {0.0, 0.0, GD_PLOT_WIDTH_PX, GD_PLOT_HEIGHT_PX};
   p->rec = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &extents);
-  /* size in pt, like PLplot's svgcairo device: width="1200pt" height="800pt" */
-  p->svg = cairo_svg_surface_create_for_stream(svg_write, p->svg_file.fp, GD_PLOT_WIDTH_PX,
-                                               GD_PLOT_HEIGHT_PX);
-  p->tee = cairo_tee_surface_create(p->rec);
-  cairo_tee_surface_add(p->tee, p->svg);
-  p->cr = cairo_create(p->tee);
-  cairo_status_t cst = cairo_status(p->cr);
-  if (cst == CAIRO_STATUS_SUCCESS) {
-    cst = cairo_surface_status(p->svg);
+  gd_status st = GD_OK;
+  if (svg_path != NULL) {
+    st = gd_out_file_open(&p->svg_file, svg_path, 1, err);
+    p->svg_open = st == GD_OK;
   }
-  if (cst != CAIRO_STATUS_SUCCESS) {
-    st = cairo_failure(err, svg_path, cst);
+  if (p->svg_open) {
+    /* size in pt, like PLplot's svgcairo device: width="1200pt" height="800pt" */
+    p->svg = cairo_svg_surface_create_for_stream(svg_write, p->svg_file.fp, GD_PLOT_WIDTH_PX,
+                                                 GD_PLOT_HEIGHT_PX);
+    p->tee = cairo_tee_surface_create(p->rec);
+    cairo_tee_surface_add(p->tee, p->svg);
+    p->cr = cairo_create(p->tee);
+  } else if (st == GD_OK) {
+    p->cr = cairo_create(p->rec);
+  }
+  if (st == GD_OK) {
+    cairo_status_t cst = cairo_status(p->cr);
+    if (cst == CAIRO_STATUS_SUCCESS && p->svg != NULL) {
+      cst = cairo_surface_status(p->svg);
+    }
+    if (cst != CAIRO_STATUS_SUCCESS) {
+      st = cairo_failure(err, svg_path != NULL ? svg_path : "plot page", cst);
+    }
+  }
+  if (st != GD_OK) {
     gd_plot_page_destroy(&p);
     return st;
   }
@@ -202,6 +209,17 @@ static int encode_png(cairo_surface_t *rec, cairo_surface_t *band, FILE *fp,
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
   return 0;
+}
+
+void gd_plot_page_rasterise(gd_plot_page *p) {
+  cairo_surface_t *band =
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, GD_PLOT_WIDTH_PX, GD_PNG_BAND_ROWS);
+  for (int y0 = 0; y0 < GD_PLOT_HEIGHT_PX; y0 += GD_PNG_BAND_ROWS) {
+    if (replay_band(p->rec, band, y0) != CAIRO_STATUS_SUCCESS) {
+      break;
+    }
+  }
+  cairo_surface_destroy(band);
 }
 
 static gd_status write_png(cairo_surface_t *rec, const char *path, gd_error *err) {

@@ -6,7 +6,8 @@
  * background) and with pixels of exactly the first series colour, tab10 blue (31, 119, 180),
  * which every plot here draws a curve in (a swapped red/blue channel order or a wrong
  * un-premultiplication would leave none); the SVG root element with the page size in pt and
- * the closing tag; no temporary files left; GD_EIO (not a crash) for an unwritable folder.
+ * the closing tag; no temporary files left; GD_EIO (not a crash) for an unwritable folder;
+ * gd_plot_warm_up writes nothing and leaves the next plot byte for byte the same.
  * The data are synthetic: a linear single-degree-of-freedom amplification
  * 1 + 0.8 / sqrt((1 − r²)² + (2ζr)²) with r = n / n_res (closed form), and a down sweep
  * shifted to mimic hysteresis.
@@ -301,6 +302,71 @@ static void test_plot_parallel(void **state) {
   }
 }
 
+static size_t count_entries(void) {
+  DIR *d = opendir(g_root);
+  assert_non_null(d);
+  size_t n = 0;
+  while (readdir(d) != NULL) {
+    ++n;
+  }
+  closedir(d);
+  return n;
+}
+
+static unsigned char *read_all(const char *path, long *n) {
+  *n = file_size(path);
+  assert_true(*n > 0);
+  unsigned char *buf = malloc((size_t)*n);
+  assert_non_null(buf);
+  FILE *fp = fopen(path, "rb");
+  assert_non_null(fp);
+  assert_int_equal(fread(buf, 1, (size_t)*n, fp), (size_t)*n);
+  fclose(fp);
+  return buf;
+}
+
+/* gd_plot_warm_up writes nothing and changes no plot: the PNG encoder is deterministic, so
+ * the same page plotted before and after a warm-up (here inside an OpenMP team, so possibly
+ * on another thread, as in the CLI) is the same file byte for byte. */
+static void test_plot_warm_up(void **state) {
+  (void)state;
+  if (!gd_plot_available()) {
+    skip();
+  }
+  enum { N = 60 };
+  double x[N], y[N];
+  for (int i = 0; i < N; ++i) {
+    x[i] = (double)i;
+    y[i] = cos(0.1 * (double)i);
+  }
+  const double *ys[1] = {y};
+  const char *labels[1] = {"K#dv#u"};
+  gd_plot_lines spec = {"warm-up check", "x (-)", "y (-)", x, N, ys, labels, 1, 0};
+  char a[700], b[700];
+  snprintf(a, sizeof a, "%s/warm_a", g_root);
+  snprintf(b, sizeof b, "%s/warm_b", g_root);
+  gd_error err;
+  assert_int_equal(gd_plot_xy(a, &spec, &err), GD_OK);
+  size_t before = count_entries();
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    gd_plot_warm_up();
+  }
+  assert_int_equal(count_entries(), before);
+  assert_int_equal(gd_plot_xy(b, &spec, &err), GD_OK);
+  check_png_svg(b);
+  char pa[800], pb[800];
+  snprintf(pa, sizeof pa, "%s.png", a);
+  snprintf(pb, sizeof pb, "%s.png", b);
+  long na = 0, nb = 0;
+  unsigned char *da = read_all(pa, &na), *db = read_all(pb, &nb);
+  assert_int_equal(na, nb);
+  assert_memory_equal(da, db, (size_t)na);
+  free(da);
+  free(db);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_plot_sweep),
@@ -308,6 +374,7 @@ int main(void) {
       cmocka_unit_test(test_plot_xy),
       cmocka_unit_test(test_plot_unwritable),
       cmocka_unit_test(test_plot_parallel),
+      cmocka_unit_test(test_plot_warm_up),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

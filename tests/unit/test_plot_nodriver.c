@@ -3,7 +3,8 @@
  * process). Then gd_plot_available() must be false and the plot functions must fail with
  * GD_EIO and the message of gd_report.h's contract — not prompt for a device on stdin and
  * exit, which is what plinit() does without a usable device (shared/notes/debian-deps.md) —
- * and leave no file behind. PLplot itself prints one line about the missing folder.
+ * and leave no file behind; gd_plot_warm_up() must return quietly. PLplot itself prints one
+ * line about the missing folder.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -23,6 +24,7 @@
 static void test_no_cairo(void **state) {
   (void)state;
   assert_false(gd_plot_available());
+  gd_plot_warm_up(); /* nothing to set up: returns without prompting for a device */
   char noext[600];
   const char *tmp = getenv("TMPDIR");
   snprintf(noext, sizeof noext, "%s/gd_nodriver_%ld", tmp != NULL ? tmp : "/tmp",

@@ -4,6 +4,7 @@
 #ifndef GD_CLI_H
 #define GD_CLI_H
 
+#include <pthread.h>
 #include <stdio.h>
 
 #include "exitcodes.h"
@@ -126,6 +127,17 @@ void cli_json_string(FILE *f, const char *s);
 int cli_plots_enabled(int quiet);
 /** Seconds from a monotonic clock (for run times and ETA). */
 double cli_now(void);
+
+/* ---- plot warm-up (warm_up.c) ---------------------------------------------------------- */
+/** gd_plot_warm_up on a thread of its own, started before a single-threaded computation and
+ *  joined before the first plot. */
+typedef struct {
+  pthread_t thread;
+  int started;
+} cli_warm_up;
+void cli_warm_up_start(cli_warm_up *w);
+/** Waits for the warm-up (no-op if it was not started); call on every path after start. */
+void cli_warm_up_join(cli_warm_up *w);
 
 /* ---- progress (progress.c) ------------------------------------------------------------- */
 #define CLI_PROGRESS_MAX_SLOTS 8

@@ -245,10 +245,13 @@ int cmd_sweep(const cli_args *a) {
   gd_error err;
   gd_error_clear(&err);
   gd_sweep_result *r = NULL;
+  cli_warm_up warm;
+  cli_warm_up_start(&warm); /* the sweep computes on this thread, the plots set up on another */
   const double t0 = cli_now();
   const gd_status st =
       gd_sweep_run(c.model, &c.cfg.sweep, cli_progress_cb, &prog.slots[0], &r, &err);
   const double run_time = cli_now() - t0;
+  cli_warm_up_join(&warm);
   cli_progress_finish(&prog);
   if (cli_interrupted()) {
     gd_sweep_result_destroy(&r);
