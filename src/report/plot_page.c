@@ -20,17 +20,18 @@
 #include <string.h>
 
 /** zlib level of the PNG data and the row filter. Plots are flat colours with anti-aliased
- *  edges: on the 1200 × 800 sweep plots level 1 without filter encodes ~4–5 × faster than
- *  libpng's default (level 6, adaptive filters, what cairo_surface_write_to_png and so
- *  PLplot's pngcairo device use) for files ~10 % larger (78 kB against 71 kB). The
- *  filters SUB, UP and PAETH made these images larger at level 1, not smaller. */
+ *  edges: level 1 without filter encodes a 1200 × 800 plot ~4–5 × faster than libpng's
+ *  default (level 6, adaptive filters, what cairo_surface_write_to_png and so PLplot's
+ *  pngcairo device use: 5.5 ms against 25 ms), and the files came out 40 % smaller to 10 %
+ *  larger (bench sweep.png: 78 kB against 71 kB). The filters SUB, UP and PAETH made these
+ *  images larger at level 1, not smaller. */
 #define GD_PNG_ZLIB_LEVEL 1
 #define GD_PNG_FILTERS PNG_FILTER_NONE
-/** Rows rasterised at a time. A whole 1200 × 800 page is 3.8 MB of fresh memory per plot,
- *  and first touching fresh pages costs more than drawing them (~12 ms per page on the
- *  virtual machine of bench/README.md); a band of 16 rows (77 kB) stays in the malloc heap
- *  and in cache, and is reused for every band and every plot. Cairo's rasterisation does
- *  not depend on the band: the PNG is the same pixel for pixel. */
+/** Rows rasterised at a time. A whole 1200 × 800 image is 3.8 MB of fresh memory per plot,
+ *  and first touching fresh memory costs more than drawing into it (~12 ms for those
+ *  3.8 MB on the virtual machine of bench/README.md); a band of 16 rows (77 kB) stays in
+ *  the malloc heap and in cache, and is reused for every band and every plot. Cairo's
+ *  rasterisation does not depend on the band: the PNG is the same pixel for pixel. */
 #define GD_PNG_BAND_ROWS 16
 /** Bytes per pixel of the PNG rows (8-bit RGB) and of cairo's RGB24 pixels. */
 #define GD_PNG_RGB_BYTES 3

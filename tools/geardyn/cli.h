@@ -4,7 +4,6 @@
 #ifndef GD_CLI_H
 #define GD_CLI_H
 
-#include <pthread.h>
 #include <stdio.h>
 
 #include "exitcodes.h"
@@ -129,15 +128,11 @@ int cli_plots_enabled(int quiet);
 double cli_now(void);
 
 /* ---- plot warm-up (warm_up.c) ---------------------------------------------------------- */
-/** gd_plot_warm_up on a thread of its own, started before a single-threaded computation and
- *  joined before the first plot. */
-typedef struct {
-  pthread_t thread;
-  int started;
-} cli_warm_up;
-void cli_warm_up_start(cli_warm_up *w);
-/** Waits for the warm-up (no-op if it was not started); call on every path after start. */
-void cli_warm_up_join(cli_warm_up *w);
+/** Runs fn(arg) on a thread of its own while the calling thread does the one-time plot
+ *  set-up (gd_plot_warm_up), and returns when both are done; fn(arg) runs here directly if
+ *  no thread can be created. For a single-threaded computation followed by plots drawn on
+ *  the calling thread. */
+void cli_run_warming_plots(void (*fn)(void *), void *arg);
 
 /* ---- progress (progress.c) ------------------------------------------------------------- */
 #define CLI_PROGRESS_MAX_SLOTS 8

@@ -223,6 +223,24 @@ static int sweep_torques(const cli_args *a) {
   return GD_EXIT_OK;
 }
 
+/** gd_sweep_run of one case as a job for cli_run_warming_plots. */
+typedef struct {
+  const cli_case *c;
+  cli_progress *prog;
+  gd_error *err;
+  gd_sweep_result *r;
+  gd_status st;
+  double run_time; /**< s, the computation alone */
+} sweep_job;
+
+static void sweep_job_run(void *p) {
+  sweep_job *j = p;
+  const double t0 = cli_now();
+  j->st = gd_sweep_run(j->c->model, &j->c->cfg.sweep, cli_progress_cb, &j->prog->slots[0],
+                       &j->r, j->err);
+  j->run_time = cli_now() - t0;
+}
+
 int cmd_sweep(const cli_args *a) {
   if (a->n_torques > 0) {
     return sweep_torques(a);
@@ -244,14 +262,11 @@ int cmd_sweep(const cli_args *a) {
   cli_progress_init(&prog, "sweep", 1, &total, a->quiet);
   gd_error err;
   gd_error_clear(&err);
-  gd_sweep_result *r = NULL;
-  cli_warm_up warm;
-  cli_warm_up_start(&warm); /* the sweep computes on this thread, the plots set up on another */
-  const double t0 = cli_now();
-  const gd_status st =
-      gd_sweep_run(c.model, &c.cfg.sweep, cli_progress_cb, &prog.slots[0], &r, &err);
-  const double run_time = cli_now() - t0;
-  cli_warm_up_join(&warm);
+  sweep_job job = {&c, &prog, &err, NULL, GD_OK, 0.0};
+  cli_run_warming_plots(sweep_job_run, &job);
+  gd_sweep_result *r = job.r;
+  const gd_status st = job.st;
+  const double run_time = job.run_time;
   cli_progress_finish(&prog);
   if (cli_interrupted()) {
     gd_sweep_result_destroy(&r);

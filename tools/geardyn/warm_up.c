@@ -1,27 +1,33 @@
-/* geardyn CLI — plot set-up on a second thread while a computation runs on one core.
- * The first plot of a process loads PLplot's cairo driver, fontconfig's configuration and
- * the fonts (~25 ms, bench/README.md "Where geardyn's time goes"); a sweep computes on one
- * thread, so on a second core that time is hidden instead of added after the computation.
- * The result files do not change: the warm-up draws a page that is not written.
+/* geardyn CLI — plot set-up overlapped with the computation.
+ * The first plot of a process loads PLplot's cairo driver, fontconfig's configuration, the
+ * fonts and their glyphs (~25 ms, bench/README.md "Where geardyn's time goes"). A sweep
+ * computes on one thread, so the computation moves to a second thread while the calling
+ * thread does that set-up (gd_plot_warm_up). It is the calling thread that later draws the
+ * plots, and pango keeps its fonts per thread: warming up anywhere else would leave part of
+ * the work to be done again. The result files do not change.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <pthread.h>
 
 #include "cli.h"
 
-static void *warm_up_main(void *arg) {
-  (void)arg;
-  gd_plot_warm_up();
+typedef struct {
+  void (*fn)(void *);
+  void *arg;
+} job;
+
+static void *job_main(void *p) {
+  const job *j = p;
+  j->fn(j->arg);
   return NULL;
 }
 
-void cli_warm_up_start(cli_warm_up *w) {
-  /* without a thread the first plot simply does the set-up itself */
-  w->started = pthread_create(&w->thread, NULL, warm_up_main, NULL) == 0;
-}
-
-void cli_warm_up_join(cli_warm_up *w) {
-  if (w->started) {
-    pthread_join(w->thread, NULL);
-    w->started = 0;
+void cli_run_warming_plots(void (*fn)(void *), void *arg) {
+  job j = {fn, arg};
+  pthread_t t;
+  if (pthread_create(&t, NULL, job_main, &j) != 0) {
+    fn(arg); /* no thread: the first plot does the set-up itself */
+    return;
   }
+  gd_plot_warm_up();
+  pthread_join(t, NULL);
 }
