@@ -295,7 +295,7 @@ static void test_plot_parallel(void **state) {
 }
 
 static size_t count_entries(void) {
-  DIR *d = opendir(g_root);
+  DIR *d = opendir(gd_test_root());
   assert_non_null(d);
   size_t n = 0;
   while (readdir(d) != NULL) {
@@ -335,8 +335,8 @@ static void test_plot_warm_up(void **state) {
   const char *labels[1] = {"K#dv#u"};
   gd_plot_lines spec = {"warm-up check", "x (-)", "y (-)", x, N, ys, labels, 1, 0};
   char a[700], b[700];
-  snprintf(a, sizeof a, "%s/warm_a", g_root);
-  snprintf(b, sizeof b, "%s/warm_b", g_root);
+  snprintf(a, sizeof a, "%s/warm_a", gd_test_root());
+  snprintf(b, sizeof b, "%s/warm_b", gd_test_root());
   gd_error err;
   assert_int_equal(gd_plot_xy(a, &spec, &err), GD_OK);
   size_t before = count_entries();
