@@ -1,8 +1,10 @@
 /* geardyn — explicit ODE integration with dense output, stop times and events.
  *
- * Gear-agnostic. Method table of steppers (like gsl_odeiv2_step_type); today "dopri5":
+ * Gear-agnostic. Method table of steppers (like gsl_odeiv2_step_type): "dopri5",
  * Dormand–Prince 5(4), FSAL, PI step-size control (Hairer, Nørsett & Wanner, Solving ODEs I,
- * §II.4 and the DOPRI5 code), 4th-order dense output (Hairer's contd5).
+ * §II.4 and the DOPRI5 code), 4th-order dense output (Hairer's contd5); "dop853",
+ * Dormand–Prince 8(5,3) as in Hairer's DOP853 code, 7th-order dense output (contd8, 3 extra
+ * rhs evaluations for each step whose dense output is used). docs/solver.md.
  *
  * Usage (allocation only in gd_ode_create; no allocation in gd_ode_advance):
  *   gd_ode_create(&sys, &params, &ode, &err);
@@ -35,7 +37,7 @@ typedef struct {
 
 /** Integration parameters; every tolerance is named (no hidden constants). */
 typedef struct {
-  const char *method;   /**< stepper name, "dopri5" (NULL = "dopri5") */
+  const char *method;   /**< stepper name, "dopri5" or "dop853" (NULL = "dopri5") */
   double rtol;          /**< relative tolerance, - */
   double atol;          /**< absolute tolerance, same unit as the states (scalar) */
   double h_init;        /**< first step, 0 = automatic (Hairer's estimate) */
@@ -90,7 +92,9 @@ const double *gd_ode_state(const gd_ode *ode);
 /** Size of the last accepted step. */
 double gd_ode_last_step(const gd_ode *ode);
 /** Dense output of the last accepted step at t in [t_old, t_new] (as given to the
- *  observer); writes dim values into y. */
+ *  observer); writes dim values into y. With dop853 the first call for a step evaluates
+ *  the rhs 3 times; if that fails, y is NaN and the next gd_ode_advance (or the running
+ *  one, right after the observer returns) reports GD_ERHS. */
 void gd_ode_dense(const gd_ode *ode, double t, double *y);
 
 gd_ode_stats gd_ode_get_stats(const gd_ode *ode);

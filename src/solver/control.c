@@ -1,37 +1,30 @@
 /* PI step-size control for embedded Runge–Kutta pairs.
  *
  * h_new = h · fac,  fac = safety · err^(−alpha) · err_old^(beta), clamped to [facmin, facmax],
- * alpha = 1/(q+1) − 0.75·beta (q = order of the error estimate, 4 for dopri5 → 0.17),
- * beta = 0.04. K. Gustafsson, "Control theoretic techniques for stepsize selection in
- * explicit Runge–Kutta methods", ACM TOMS 17 (1991) 533–554; Hairer, Nørsett & Wanner,
- * Solving ODEs I, §II.4 (eq. 4.13 and the PI variant) and the code DOPRI5 (same constants).
- * After a rejected step the step is not allowed to grow (Hairer: "no increase after a
- * rejection"); on a rejection only the current error is used.
+ * alpha = 1/(q+1) − w·beta (q = order of the error estimate). K. Gustafsson, "Control
+ * theoretic techniques for stepsize selection in explicit Runge–Kutta methods", ACM TOMS 17
+ * (1991) 533–554; Hairer, Nørsett & Wanner, Solving ODEs I, §II.4 (eq. 4.13 and the PI
+ * variant). The constants (beta, w, safety, facmin, facmax) are those of each method's
+ * reference code and live with the stepper (gd_ode_stepper_type.control): DOPRI5 beta =
+ * 0.04, w = 0.75 (alpha = 0.17), DOP853 beta = 0 (alpha = 1/8). After a rejected step the
+ * step is not allowed to grow (Hairer: "no increase after a rejection"); on a rejection only
+ * the current error is used.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "solver/ode_impl.h"
 
 #include <math.h>
 
-/** PI exponent of the previous error, DOPRI5 default (Hairer's BETA = 0.04). */
-#define GD_CONTROL_BETA 0.04
-/** Weight of beta in alpha = 1/(q+1) − 0.75·beta (DOPRI5). */
-#define GD_CONTROL_BETA_WEIGHT 0.75
-/** Safety factor on the optimal step (DOPRI5 SAFE = 0.9). */
-#define GD_CONTROL_SAFETY 0.9
-/** Smallest step ratio (DOPRI5 FAC1 = 0.2). */
-#define GD_CONTROL_FACMIN 0.2
-/** Largest step ratio (DOPRI5 FAC2 = 10). */
-#define GD_CONTROL_FACMAX 10.0
 /** Floor of the remembered error, so that a tiny error does not blow up the PI term
- *  (DOPRI5 FACOLD = max(ERR, 1e-4)); also the initial value. */
+ *  (DOPRI5 and DOP853: FACOLD = max(ERR, 1e-4)); also the initial value. */
 #define GD_CONTROL_ERR_FLOOR 1.0e-4
 
-void gd_ode_control_init(gd_ode_control *c, int error_order) {
-  c->beta = GD_CONTROL_BETA;
-  c->alpha = 1.0 / (double)(error_order + 1) - GD_CONTROL_BETA_WEIGHT * GD_CONTROL_BETA;
-  c->safety = GD_CONTROL_SAFETY;
-  c->facmin = GD_CONTROL_FACMIN;
-  c->facmax = GD_CONTROL_FACMAX;
+void gd_ode_control_init(gd_ode_control *c, const gd_ode_stepper_type *type) {
+  const gd_ode_control_consts *k = &type->control;
+  c->beta = k->beta;
+  c->alpha = 1.0 / (double)(type->error_order + 1) - k->beta_weight * k->beta;
+  c->safety = k->safety;
+  c->facmin = k->facmin;
+  c->facmax = k->facmax;
   c->log_err_floor = log(GD_CONTROL_ERR_FLOOR);
   gd_ode_control_forget(c);
 }

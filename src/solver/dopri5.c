@@ -53,6 +53,18 @@
 #define D6 (-1453857185.0 / 822651844.0)
 #define D7 (69997945.0 / 29380423.0)
 
+/* Step-size control: DOPRI5's defaults (control.c has the law). */
+/** PI exponent of the previous error (DOPRI5 BETA = 0.04). */
+#define DOPRI5_BETA 0.04
+/** Weight of beta in alpha = 1/(q+1) − 0.75·beta (DOPRI5 EXPO1 = 0.2 − BETA·0.75). */
+#define DOPRI5_BETA_WEIGHT 0.75
+/** Safety factor on the optimal step (DOPRI5 SAFE = 0.9). */
+#define DOPRI5_SAFETY 0.9
+/** Smallest step ratio (DOPRI5 FAC1 = 0.2). */
+#define DOPRI5_FACMIN 0.2
+/** Largest step ratio (DOPRI5 FAC2 = 10). */
+#define DOPRI5_FACMAX 10.0
+
 enum { DOPRI5_STAGES = 7, DOPRI5_NEW_EVALS = 6, DOPRI5_DENSE = 5 };
 /** System size with its own unrolled copy of the step (the 4-state lumped gear model,
  *  y = [φ1, φ2, ω1, ω2], is most of the work of a sweep); other sizes use the loop. */
@@ -166,13 +178,20 @@ dopri5_dense_prepare_n(size_t n, double h, const double *y, const double *ynew,
   }
 }
 
-static void dopri5_dense_prepare(size_t n, double h, const double *y, const double *ynew,
-                                 double *const *k, double *cont) {
+/* Shampine's interpolant needs no further rhs evaluations (dense_stages = 0). */
+static int dopri5_dense_prepare(const gd_ode_system *sys, double t, double h, const double *y,
+                                const double *ynew, double *const *k, double *ytmp,
+                                double *cont, unsigned long *nfev) {
+  (void)t;
+  (void)ytmp;
+  (void)nfev;
+  const size_t n = sys->dim;
   if (n == GD_DOPRI5_FIXED_DIM) {
     dopri5_dense_prepare_n(GD_DOPRI5_FIXED_DIM, h, y, ynew, k, cont);
   } else {
     dopri5_dense_prepare_n(n, h, y, ynew, k, cont);
   }
+  return 0;
 }
 
 static void dopri5_dense_eval(size_t n, const double *cont, double theta, double *yout) {
@@ -189,7 +208,13 @@ const gd_ode_stepper_type gd_ode_stepper_dopri5 = {
     .order = 5,
     .error_order = 4,
     .stages = DOPRI5_STAGES,
+    .dense_stages = 0,
     .n_dense = DOPRI5_DENSE,
+    .control = {.beta = DOPRI5_BETA,
+                .beta_weight = DOPRI5_BETA_WEIGHT,
+                .safety = DOPRI5_SAFETY,
+                .facmin = DOPRI5_FACMIN,
+                .facmax = DOPRI5_FACMAX},
     .step = dopri5_step,
     .dense_prepare = dopri5_dense_prepare,
     .dense_eval = dopri5_dense_eval,

@@ -182,7 +182,10 @@ gd_status gd_ode_events_step(gd_ode *ode, double t0, double h, double t1, double
   }
   double tp = t0;
   if (unknown) {
-    gd_ode_dense_prepare_step(ode);
+    st = gd_ode_dense_prepare_step(ode, err);
+    if (st != GD_OK) {
+      return st;
+    }
     tp = t0 + fmin(GD_EVENT_PROBE_TOLS * tol, 0.5 * (t1 - t0));
     st = eval_dense(ode, tp, err);
     if (st != GD_OK) {
@@ -208,7 +211,10 @@ gd_status gd_ode_events_step(gd_ode *ode, double t0, double h, double t1, double
       continue;
     }
     if (!have) {
-      gd_ode_dense_prepare_step(ode);
+      st = gd_ode_dense_prepare_step(ode, err);
+      if (st != GD_OK) {
+        return st;
+      }
       memcpy(ode->g_best, ode->g_new, m * sizeof(double));
     }
     double troot = b, zt = 0.0;

@@ -104,8 +104,8 @@ gd_status gd_ode_create(const gd_ode_system *sys, const gd_ode_params *params, g
   const gd_ode_params par = params != NULL ? *params : gd_ode_params_default();
   const gd_ode_stepper_type *type = gd_ode_stepper_find(par.method);
   if (type == NULL) {
-    return gd_error_set(err, GD_EINVAL, "solver.method: unknown method '%s' (known: dopri5)",
-                        par.method);
+    return gd_error_set(err, GD_EINVAL, "solver.method: unknown method '%s' (known: %s)",
+                        par.method, gd_ode_stepper_names());
   }
   if (!(par.rtol >= 0.0) || !(par.atol >= 0.0) || !(par.rtol + par.atol > 0.0) ||
       !isfinite(par.rtol) || !isfinite(par.atol)) {
@@ -126,8 +126,10 @@ gd_status gd_ode_create(const gd_ode_system *sys, const gd_ode_params *params, g
   }
   const size_t n = sys->dim;
   const size_t m = sys->n_events;
-  /* y, ynew, ytmp, stages, dense coefficients; then 6 event vectors. */
-  const size_t nd = (3 + type->stages + type->n_dense) * n + 6 * m;
+  /* y, ynew, ytmp, stages (with the dense output's extra stages), dense coefficients; then
+   * 6 event vectors. */
+  const size_t nk = type->stages + type->dense_stages;
+  const size_t nd = (3 + nk + type->n_dense) * n + 6 * m;
   ode->mem = calloc(nd, sizeof(double));
   ode->g_sign = calloc(m > 0 ? m : 1, sizeof(signed char));
   ode->fired = calloc(m > 0 ? m : 1, sizeof(gd_ode_fired));
@@ -145,7 +147,7 @@ gd_status gd_ode_create(const gd_ode_system *sys, const gd_ode_params *params, g
   p += n;
   ode->ytmp = p;
   p += n;
-  for (size_t s = 0; s < type->stages; ++s) {
+  for (size_t s = 0; s < nk; ++s) {
     ode->k[s] = p;
     p += n;
   }
@@ -168,7 +170,7 @@ gd_status gd_ode_create(const gd_ode_system *sys, const gd_ode_params *params, g
   ode->type = type;
   ode->dim = n;
   ode->nev = m;
-  gd_ode_control_init(&ode->ctrl, type->error_order);
+  gd_ode_control_init(&ode->ctrl, type);
   *out = ode;
   return GD_OK;
 }
@@ -194,6 +196,7 @@ gd_status gd_ode_reset(gd_ode *ode, double t, const double *y) {
   ode->g_valid = false;
   ode->dense_valid = false;
   ode->dense_pending = false;
+  ode->dense_rc = 0; /* a failed dense evaluation of the old trajectory is not reported */
   ode->have_last_event = false;
   ode->chatter = 0;
   ode->h_last = 0.0;
@@ -215,24 +218,40 @@ gd_ode_stats gd_ode_get_stats(const gd_ode *ode) { return ode->stats; }
 void gd_ode_stats_reset(gd_ode *ode) { memset(&ode->stats, 0, sizeof ode->stats); }
 
 /* The coefficients of the accepted step from the swapped layout (see dense_pending). */
-static void dense_materialize(gd_ode *ode) {
+static int dense_materialize(gd_ode *ode) {
   double *k[GD_ODE_MAX_STAGES];
   const size_t last = ode->type->stages - 1;
-  for (size_t s = 0; s <= last; ++s) {
+  const size_t nk = ode->type->stages + ode->type->dense_stages;
+  for (size_t s = 0; s < nk; ++s) {
     k[s] = ode->k[s];
   }
   k[0] = ode->k[last];
   k[last] = ode->k[0];
-  ode->type->dense_prepare(ode->dim, ode->dense_h, ode->ynew, ode->y, k, ode->cont);
-  ode->dense_valid = true;
+  /* ytmp is free between steps; the extra dense stages (dop853) are not part of the FSAL
+   * swap, and k[0] (the next step's first stage) is only read */
+  const int rc = ode->type->dense_prepare(&ode->sys, ode->dense_t0, ode->dense_h, ode->ynew,
+                                          ode->y, k, ode->ytmp, ode->cont,
+                                          &ode->stats.rhs_evals);
+  ode->dense_valid = rc == 0;
   ode->dense_pending = false;
+  return rc;
 }
 
 void gd_ode_dense(const gd_ode *ode, double t, double *y) {
   if (ode->dense_pending) {
     /* a lazily filled cache of an object the caller owns non-const (observers get a const
      * view): most accepted steps are never sampled, so the coefficients are made here */
-    dense_materialize((gd_ode *)ode);
+    gd_ode *mut = (gd_ode *)ode;
+    const int rc = dense_materialize(mut);
+    if (rc != 0) {
+      /* no status to return here: NaN values, and the next gd_ode_advance (or the driver
+       * right after the observer) reports GD_ERHS */
+      mut->dense_rc = rc;
+      for (size_t i = 0; i < ode->dim; ++i) {
+        y[i] = NAN;
+      }
+      return;
+    }
   }
   if (!ode->dense_valid) {
     memcpy(y, ode->y, ode->dim * sizeof(double));
@@ -241,11 +260,30 @@ void gd_ode_dense(const gd_ode *ode, double t, double *y) {
   ode->type->dense_eval(ode->dim, ode->cont, (t - ode->dense_t0) / ode->dense_h, y);
 }
 
-void gd_ode_dense_prepare_step(gd_ode *ode) {
+gd_status gd_ode_dense_prepare_step(gd_ode *ode, gd_error *err) {
   if (!ode->dense_valid) {
-    ode->type->dense_prepare(ode->dim, ode->dense_h, ode->y, ode->ynew, ode->k, ode->cont);
+    const int rc =
+        ode->type->dense_prepare(&ode->sys, ode->dense_t0, ode->dense_h, ode->y, ode->ynew,
+                                 ode->k, ode->ytmp, ode->cont, &ode->stats.rhs_evals);
+    if (rc != 0) {
+      return gd_error_set(err, GD_ERHS,
+                          "right-hand side returned %d in the dense output of the step from "
+                          "t = %.9g s, h = %.3g s",
+                          rc, ode->dense_t0, ode->dense_h);
+    }
     ode->dense_valid = true;
   }
+  return GD_OK;
+}
+
+/* GD_ERHS for a rhs failure in a lazy dense preparation (gd_ode_dense), then cleared. */
+static gd_status dense_failure(gd_ode *ode, gd_error *err) {
+  const int rc = ode->dense_rc;
+  ode->dense_rc = 0;
+  return gd_error_set(err, GD_ERHS,
+                      "right-hand side returned %d in the dense output of the step from "
+                      "t = %.9g s, h = %.3g s",
+                      rc, ode->dense_t0, ode->dense_h);
 }
 
 /* f(t, y) into k[0] (FSAL invalid after a reset or an event) and g at the start point. */
@@ -338,6 +376,7 @@ static gd_status handle_event(gd_ode *ode, double t0, double t1, double tev,
   ode->t = tev;
   ode->h_last = tev - t0;
   ode->f_valid = false;
+  /* (the event search has prepared this step's dense output: no lazy failure here) */
   *stop = (observer != NULL) ? observer(ode, t0, tev, octx) : 0;
   for (size_t k = 0; k < ode->n_fired; ++k) {
     ++ode->stats.events;
@@ -375,6 +414,9 @@ gd_status gd_ode_advance(gd_ode *ode, double t_stop, gd_ode_observer observer, v
     return gd_error_set(err, GD_EINVAL,
                         "gd_ode_advance: t_stop = %.9g s is not finite or before t = %.9g s",
                         t_stop, ode->t);
+  }
+  if (ode->dense_rc != 0) {
+    return dense_failure(ode, err);
   }
   gd_status st = start_point(ode, err);
   if (st != GD_OK) {
@@ -499,7 +541,12 @@ gd_status gd_ode_advance(gd_ode *ode, double t_stop, gd_ode_observer observer, v
     if (last && !had_reject && h < h_prop) {
       h = h_prop; /* the step was shortened only to hit t_stop: keep the real proposal */
     }
-    if (observer != NULL && observer(ode, t0, t1, octx) != 0) {
+    const int stop = observer != NULL ? observer(ode, t0, t1, octx) : 0;
+    if (ode->dense_rc != 0) {
+      ode->h_next = h;
+      return dense_failure(ode, err);
+    }
+    if (stop) {
       break;
     }
   }

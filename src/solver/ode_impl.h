@@ -13,41 +13,64 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-/** Largest number of stages any stepper in the table uses (dopri5: 7 with FSAL). */
-#define GD_ODE_MAX_STAGES 7
-/** Largest number of dense-output coefficient vectors of any stepper (dopri5: 5). */
-#define GD_ODE_MAX_DENSE 5
+/** Largest number of stage vectors of any stepper: its stages including the FSAL stage,
+ *  plus the extra stages its dense output evaluates (dop853: 13 + 3; dopri5: 7 + 0). */
+#define GD_ODE_MAX_STAGES 16
+/** Largest number of dense-output coefficient vectors of any stepper (dop853: 8). */
+#define GD_ODE_MAX_DENSE 8
+
+/** Step-size controller constants of one method (the defaults of its reference code). */
+typedef struct {
+  double beta;        /**< PI exponent of the previous error (0 = plain I controller) */
+  double beta_weight; /**< alpha = 1/(q+1) − beta_weight·beta */
+  double safety;      /**< safety factor on the optimal step */
+  double facmin;      /**< smallest ratio h_new / h */
+  double facmax;      /**< largest ratio h_new / h */
+} gd_ode_control_consts;
 
 /** One explicit Runge–Kutta stepper with an embedded error estimate and dense output.
  *
- *  step:  on entry k[0] = f(t, y) (FSAL); fills k[1..stages-1] with the stage derivatives,
- *         with k[stages-1] = f(t + h, ynew); writes ynew and the scaled RMS error norm
- *         err = sqrt(mean((e_i / (atol + rtol·max(|y_i|, |ynew_i|)))²)) (Hairer's norm).
- *         err is NaN if ynew or the last stage is not finite. ytmp is scratch (dim).
- *         Returns 0, or the non-zero value returned by the rhs (stage evaluations counted
- *         in *nfev).
- *  dense_prepare: after an accepted step, before k is reused, writes n_dense·dim
- *         coefficients into cont.
+ *  step:  on entry k[0] = f(t, y) (FSAL); fills k[1..stages-2] with the stage derivatives
+ *         and writes ynew and the scaled error norm err (Hairer's, <= 1 accepts the step;
+ *         dopri5: sqrt(mean((e_i / sk_i)²)), sk_i = atol + rtol·max(|y_i|, |ynew_i|)).
+ *         If err <= 1 also k[stages-1] = f(t + h, ynew) (FSAL); a stepper whose error
+ *         estimate does not need that stage may leave it out of a rejected step (err > 1),
+ *         as Hairer's DOP853 does. err is NaN if ynew or the FSAL stage is not finite.
+ *         ytmp is scratch (dim). Returns 0, or the non-zero value returned by the rhs
+ *         (stage evaluations counted in *nfev).
+ *  dense_prepare: after an accepted step [t, t + h] from y to ynew with its stages k
+ *         (k[stages-1] = f(t + h, ynew)), before k is reused: writes n_dense·dim
+ *         coefficients into cont. A stepper with dense_stages > 0 evaluates the rhs there
+ *         (counted in *nfev) into k[stages .. stages+dense_stages-1], with ytmp as scratch;
+ *         it reads, never writes, k[0 .. stages-1], y and ynew. Returns 0 or the rhs's
+ *         non-zero value (cont is then invalid).
  *  dense_eval: y(t_old + theta·h) from the coefficients, theta in [0, 1]. */
 typedef struct {
   const char *name;
   int order;       /**< order of the propagated solution */
-  int error_order; /**< order of the embedded solution (local error of the estimate h^(q+1)) */
+  int error_order; /**< order q of the error estimate (local error h^(q+1)), sets alpha */
   size_t stages;   /**< stage vectors (dim each), including the FSAL stage */
+  size_t dense_stages; /**< extra stage vectors (dim each) evaluated by dense_prepare */
   size_t n_dense;  /**< dense-output coefficient vectors (dim each) */
+  gd_ode_control_consts control; /**< controller defaults of the method's reference code */
   int (*step)(const gd_ode_system *sys, double t, double h, const double *y, double *const *k,
               double *ynew, double *ytmp, double rtol, double atol, double *err,
               unsigned long *nfev);
-  void (*dense_prepare)(size_t dim, double h, const double *y, const double *ynew,
-                        double *const *k, double *cont);
+  int (*dense_prepare)(const gd_ode_system *sys, double t, double h, const double *y,
+                       const double *ynew, double *const *k, double *ytmp, double *cont,
+                       unsigned long *nfev);
   void (*dense_eval)(size_t dim, const double *cont, double theta, double *yout);
 } gd_ode_stepper_type;
 
 /** Dormand–Prince 5(4), src/solver/dopri5.c. */
 extern const gd_ode_stepper_type gd_ode_stepper_dopri5;
+/** Dormand–Prince 8(5,3) (Hairer's DOP853), src/solver/dop853.c. */
+extern const gd_ode_stepper_type gd_ode_stepper_dop853;
 
 /** Looks a stepper up by name (NULL = "dopri5"); NULL if unknown. */
 const gd_ode_stepper_type *gd_ode_stepper_find(const char *name);
+/** The names of the table, ", "-separated, for error messages (static storage). */
+const char *gd_ode_stepper_names(void);
 
 /** PI step-size controller state (control.c). */
 typedef struct {
@@ -60,7 +83,8 @@ typedef struct {
   double log_err_floor; /**< log of the floor of the remembered error */
 } gd_ode_control;
 
-void gd_ode_control_init(gd_ode_control *c, int error_order);
+/** Controller for a stepper: its constants and alpha from its error order. */
+void gd_ode_control_init(gd_ode_control *c, const gd_ode_stepper_type *type);
 /** Forgets the error history (after a discontinuity or gd_ode_forget_step). */
 void gd_ode_control_forget(gd_ode_control *c);
 /** Proposal after an accepted step (err <= 1); no growth if the previous try was rejected. */
@@ -92,7 +116,7 @@ struct gd_ode {
   double *y;     /**< current state */
   double *ynew;  /**< trial state of the step in progress */
   double *ytmp;  /**< scratch: stage arguments, dense evaluations */
-  double *k[GD_ODE_MAX_STAGES];
+  double *k[GD_ODE_MAX_STAGES]; /**< stages, then the dense output's extra stages */
   bool f_valid;  /**< k[0] = f(t, y) is up to date */
 
   double *cont;     /**< dense-output coefficients of the last accepted step */
@@ -105,6 +129,9 @@ struct gd_ode {
    *  ynew holds the step's start and k[last] its first stage. Cleared when the next trial
    *  step starts (which overwrites them). */
   bool dense_pending;
+  /** Non-zero rhs return of a lazy dense preparation (gd_ode_dense cannot report it):
+   *  reported as GD_ERHS by the next gd_ode_advance (or at once after the observer). */
+  int dense_rc;
 
   /* Events (arrays of nev). */
   double *g_old;   /**< g at the current point */
@@ -152,7 +179,8 @@ void gd_ode_events_commit(gd_ode *ode);
  *  |g| <= its zero_thr (it is still at the root), the others take the sign of their value. */
 gd_status gd_ode_events_restart(gd_ode *ode, gd_error *err);
 
-/** Prepares the dense output of the step just accepted (idempotent per step). */
-void gd_ode_dense_prepare_step(gd_ode *ode);
+/** Prepares the dense output of the step just accepted (idempotent per step); GD_ERHS if
+ *  the rhs fails in a stepper's extra dense stages. */
+gd_status gd_ode_dense_prepare_step(gd_ode *ode, gd_error *err);
 
 #endif /* GD_SOLVER_ODE_IMPL_H */

@@ -4,7 +4,12 @@
 
 #include <string.h>
 
-static const gd_ode_stepper_type *const gd_ode_steppers[] = {&gd_ode_stepper_dopri5};
+static const gd_ode_stepper_type *const gd_ode_steppers[] = {&gd_ode_stepper_dopri5,
+                                                             &gd_ode_stepper_dop853};
+/** The names above in their order (tests/unit/test_ode_order.c checks the two agree). */
+#define GD_ODE_STEPPER_NAMES "dopri5, dop853"
+
+const char *gd_ode_stepper_names(void) { return GD_ODE_STEPPER_NAMES; }
 
 const gd_ode_stepper_type *gd_ode_stepper_find(const char *name) {
   if (name == NULL) {

@@ -15,11 +15,14 @@
 #define PI 3.14159265358979323846
 #define TWO_PI (2.0 * PI)
 
-/* Harmonic oscillator over 10 periods at rtol: max-norm error at t_end (amplitude 1). */
-static double osc_error(double rtol, double periods, gd_ode_stats *stats) {
+/* Harmonic oscillator over `periods` periods at rtol = atol with `method`: max-norm error
+ * at t_end (amplitude 1). */
+static double osc_error_method(const char *method, double rtol, double periods,
+                               gd_ode_stats *stats) {
   osc_ctx c = {.omega = 1.0};
   gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
+  p.method = method;
   p.rtol = rtol;
   p.atol = rtol; /* states are O(1) */
   gd_ode *ode = NULL;
@@ -39,6 +42,10 @@ static double osc_error(double rtol, double periods, gd_ode_stats *stats) {
   gd_ode_destroy(&ode);
   assert_null(ode);
   return e;
+}
+
+static double osc_error(double rtol, double periods, gd_ode_stats *stats) {
+  return osc_error_method("dopri5", rtol, periods, stats);
 }
 
 /* Error-per-step control with local extrapolation: global error ∝ tol (Hairer, Nørsett &
@@ -102,11 +109,11 @@ static int pulse_rhs(double t, const double *y, double *f, void *ctx) {
   return 0;
 }
 
-static void test_rejections_keep_state(void **state) {
-  (void)state;
+static void rejections_keep_state(const char *method, gd_ode_stats *stats, double *yend) {
   pulse_ctx c = {.amp = 1.0, .tc = 5.0, .w = 1e-2};
   gd_ode_system sys = {.dim = 2, .rhs = pulse_rhs, .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
+  p.method = method;
   p.rtol = 1e-9;
   p.atol = 1e-12;
   gd_ode *ode = NULL;
@@ -120,15 +127,26 @@ static void test_rejections_keep_state(void **state) {
   const double exact0 = c.amp * c.w * sqrt(PI) / 2.0 *
                         (erf((t_end - c.tc) / c.w) + erf(c.tc / c.w));
   const double *y = gd_ode_state(ode);
-  print_message("pulse: %lu accepted, %lu rejected; y0 error %.3e (exact %.12g), y1 error "
-                "%.3e\n",
-                st.steps_accepted, st.steps_rejected, fabs(y[0] - exact0), exact0,
-                fabs(y[1] - exp(-t_end)));
+  print_message("pulse (%s): %lu accepted, %lu rejected, %lu f; y0 error %.3e (exact %.12g), "
+                "y1 error %.3e\n",
+                method, st.steps_accepted, st.steps_rejected, st.rhs_evals,
+                fabs(y[0] - exact0), exact0, fabs(y[1] - exp(-t_end)));
   assert_true(st.steps_rejected > 0);
   /* Accuracy at the end: within 10·rtol relative (task spec) + atol-scale. */
   assert_true(fabs(y[0] - exact0) <= 10.0 * p.rtol * fabs(exact0));
   assert_true(fabs(y[1] - exp(-t_end)) <= 10.0 * p.rtol * exp(-t_end) + 10.0 * p.atol);
+  *stats = st;
+  yend[0] = y[0];
+  yend[1] = y[1];
   gd_ode_destroy(&ode);
+}
+
+static void test_rejections_keep_state(void **state) {
+  (void)state;
+  gd_ode_stats st;
+  double y[2];
+  rejections_keep_state("dopri5", &st, y);
+  rejections_keep_state("dop853", &st, y);
 }
 
 /* Step-size memory: a second advance continues with the previous proposal (not hinit),
@@ -211,6 +229,132 @@ static void test_hinit_first_step_accepted(void **state) {
   gd_ode_destroy(&ode);
 }
 
+/* ---- dop853 ---- */
+
+/* Tolerance proportionality as for dopri5: measured error after 10 periods 9.5–10.5·rtol
+ * (rtol 1e-6 … 1e-12), after one period below 2·rtol; bounds 25·rtol and 10·rtol. */
+static void test_dop853_tolerance_proportionality(void **state) {
+  (void)state;
+  const double rtols[] = {1e-6, 1e-8, 1e-10, 1e-12};
+  double es[4];
+  for (size_t j = 0; j < 4; ++j) {
+    gd_ode_stats st;
+    const double e1 = osc_error_method("dop853", rtols[j], 1.0, &st);
+    es[j] = osc_error_method("dop853", rtols[j], 10.0, &st);
+    print_message("dop853 rtol %.0e: error after 1 period %.2f rtol, after 10 %.3e (%.2f rtol), "
+                  "%lu steps, %lu rejected, %lu f\n",
+                  rtols[j], e1 / rtols[j], es[j], es[j] / rtols[j], st.steps_accepted,
+                  st.steps_rejected, st.rhs_evals);
+    assert_true(e1 <= 10.0 * rtols[j]);
+    assert_true(es[j] <= 25.0 * rtols[j]);
+  }
+  const double slope = loglog_slope(rtols, es, 4);
+  print_message("dop853 error vs rtol slope %.3f\n", slope);
+  assert_true(slope > 0.8 && slope < 1.2);
+}
+
+/* Same run as Hairer's DOP853 code: tests/unit/ode_dop853_ref.py, an independent
+ * pure-Python transcription of dop853.f (HINIT with IORD = 8 and the DP86CO step loop with
+ * its defaults), prints for the oscillator over 10 periods at rtol = atol:
+ * 1e-6 → 58 steps, 698 f, error 9.45974764e-6; 1e-8 → 101, 1214, 1.01989827e-7;
+ * 1e-10 → 178, 2138, 1.04264954e-9; 1e-12 → 315, 3782, 1.04611252e-11; 0 rejected;
+ * and for the pulse problem (rtol 1e-9, atol 1e-12, t = 0 … 10): 54 accepted, 14 rejected,
+ * 804 f, y = (0.017724538508066979, 4.5399929825300879e-5). Same step sequence ⇒ identical
+ * counts (f = 2 + 11·(accepted + rejected) + accepted: DOP853 evaluates the FSAL stage only
+ * for accepted steps), values equal to rounding. */
+static void test_matches_hairer_dop853(void **state) {
+  (void)state;
+  const double rtols[] = {1e-6, 1e-8, 1e-10, 1e-12};
+  const unsigned long steps[] = {58, 101, 178, 315};
+  const unsigned long nfev[] = {698, 1214, 2138, 3782};
+  const double errs[] = {9.45974764e-6, 1.01989827e-7, 1.04264954e-9, 1.04611252e-11};
+  /* the error is a difference of O(1) values: its rounding grows to ~1e-14 absolute over
+   * 315 steps, i.e. 1e-3 relative at the smallest error */
+  const double rel[] = {1e-4, 1e-4, 1e-3, 1e-2};
+  for (size_t j = 0; j < 4; ++j) {
+    gd_ode_stats st;
+    const double e = osc_error_method("dop853", rtols[j], 10.0, &st);
+    assert_int_equal(st.steps_accepted, steps[j]);
+    assert_int_equal(st.steps_rejected, 0);
+    assert_int_equal(st.rhs_evals, nfev[j]);
+    assert_true(fabs(e - errs[j]) <= rel[j] * errs[j]);
+  }
+  gd_ode_stats st;
+  double y[2];
+  rejections_keep_state("dop853", &st, y);
+  assert_int_equal(st.steps_accepted, 54);
+  assert_int_equal(st.steps_rejected, 14);
+  assert_int_equal(st.rhs_evals, 804);
+  assert_true(fabs(y[0] - 0.017724538508066979) <= 1e-12);
+  assert_true(fabs(y[1] - 4.5399929825300879e-5) <= 1e-15);
+}
+
+/* The point of an 8th-order method: at rtol = atol = 1e-10 on the oscillator (10 periods)
+ * dop853 needs far fewer steps and evaluations than dopri5 for a comparable error
+ * (measured: 178 against 1553 steps, 2138 against 9320 f; errors 1.0e-9 and 1.9e-9). */
+static void test_dop853_fewer_steps(void **state) {
+  (void)state;
+  gd_ode_stats s5, s8;
+  const double e5 = osc_error_method("dopri5", 1e-10, 10.0, &s5);
+  const double e8 = osc_error_method("dop853", 1e-10, 10.0, &s8);
+  print_message("rtol 1e-10: dopri5 %lu steps %lu f error %.3e; dop853 %lu steps %lu f error "
+                "%.3e\n",
+                s5.steps_accepted, s5.rhs_evals, e5, s8.steps_accepted, s8.rhs_evals, e8);
+  assert_true(5 * s8.steps_accepted < s5.steps_accepted);
+  assert_true(3 * s8.rhs_evals < s5.rhs_evals);
+  assert_true(e8 <= e5);
+}
+
+/* Lazy dense output with dop853: only the steps the observer samples cost the 3 extra
+ * evaluations, and the samples are accurate (order 7 interpolant; at rtol = atol = 1e-10
+ * the mid-step values are within the solution's own error, ~1e-9 after 10 periods). */
+typedef struct {
+  unsigned long steps, sampled;
+  double max_err;
+} lazy_obs;
+
+static int lazy_observer(const gd_ode *ode, double t0, double t1, void *ctx) {
+  lazy_obs *o = ctx;
+  if (o->steps++ % 2 == 0) {
+    o->sampled++;
+    for (int j = 1; j < 8; ++j) {
+      const double t = t0 + (t1 - t0) * j / 8.0;
+      double y[2], ex[2];
+      gd_ode_dense(ode, t, y);
+      osc_exact(1.0, t, ex);
+      o->max_err = fmax(o->max_err, fmax(fabs(y[0] - ex[0]), fabs(y[1] - ex[1])));
+    }
+  }
+  return 0;
+}
+
+static void test_dop853_lazy_dense(void **state) {
+  (void)state;
+  osc_ctx c = {.omega = 1.0};
+  gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
+  gd_ode_params p = gd_ode_params_default();
+  p.method = "dop853";
+  p.rtol = 1e-10;
+  p.atol = 1e-10;
+  gd_ode *ode = NULL;
+  gd_error err;
+  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
+  const double y0[2] = {1.0, 0.0};
+  assert_int_equal(gd_ode_reset(ode, 0.0, y0), GD_OK);
+  lazy_obs o = {0};
+  assert_int_equal(gd_ode_advance(ode, 10.0 * TWO_PI, lazy_observer, &o, &err), GD_OK);
+  const gd_ode_stats st = gd_ode_get_stats(ode);
+  print_message("dop853 lazy dense: %lu steps, %lu sampled, %lu f, max sample error %.3e\n",
+                st.steps_accepted, o.sampled, st.rhs_evals, o.max_err);
+  assert_int_equal(o.steps, st.steps_accepted);
+  /* same steps as without observer (178), + 3 per sampled step */
+  assert_int_equal(st.steps_accepted, 178);
+  assert_int_equal(st.rhs_evals, 2138 + 3 * o.sampled);
+  assert_true(st.rhs_evals == c.calls);
+  assert_true(o.max_err <= 25.0 * p.rtol);
+  gd_ode_destroy(&ode);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_tolerance_proportionality),
@@ -218,6 +362,10 @@ int main(void) {
       cmocka_unit_test(test_rejections_keep_state),
       cmocka_unit_test(test_step_memory_and_h_init),
       cmocka_unit_test(test_hinit_first_step_accepted),
+      cmocka_unit_test(test_dop853_tolerance_proportionality),
+      cmocka_unit_test(test_matches_hairer_dop853),
+      cmocka_unit_test(test_dop853_fewer_steps),
+      cmocka_unit_test(test_dop853_lazy_dense),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,4 +1,6 @@
-/* Event location (src/solver/events.c) against closed forms.
+/* Event location (src/solver/events.c) against closed forms, for every stepper: the whole
+ * group runs once with dopri5 and once with dop853 (its dense output needs extra rhs
+ * evaluations inside the event search, gd_ode_dense_prepare_step).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -15,6 +17,27 @@
 
 #define PI 3.14159265358979323846
 #define MAXEV 64
+
+/* The stepper of the group being run (set by the group setup). */
+static const char *g_method = "dopri5";
+
+static gd_ode_params test_params(void) {
+  gd_ode_params p = gd_ode_params_default();
+  p.method = g_method;
+  return p;
+}
+
+static int use_dopri5(void **state) {
+  (void)state;
+  g_method = "dopri5";
+  return 0;
+}
+
+static int use_dop853(void **state) {
+  (void)state;
+  g_method = "dop853";
+  return 0;
+}
 
 typedef struct {
   size_t n;
@@ -73,7 +96,7 @@ static void run_ball(double h_max, double rtol) {
                        .events = ball_g,
                        .on_event = ball_on_event,
                        .ctx = &c};
-  gd_ode_params p = gd_ode_params_default();
+  gd_ode_params p = test_params();
   p.h_max = h_max;
   p.rtol = rtol;
   gd_ode *ode = NULL;
@@ -100,18 +123,18 @@ static void run_ball(double h_max, double rtol) {
     assert_int_equal(c.log.dir[k], -1);
     assert_int_equal(c.log.idx[k], 0);
   }
-  print_message("ball (h_max %g): %zu impacts, max |t_k − closed form| = %.3e s, %lu steps "
+  print_message("%s ball (h_max %g): %zu impacts, max |t_k − closed form| = %.3e s, %lu steps "
                 "%lu rejected\n",
-                h_max, c.log.n, emax, gd_ode_get_stats(ode).steps_accepted,
+                g_method, h_max, c.log.n, emax, gd_ode_get_stats(ode).steps_accepted,
                 gd_ode_get_stats(ode).steps_rejected);
   assert_true(emax <= 1e-9); /* task specification */
   assert_int_equal(gd_ode_get_stats(ode).events, (unsigned long)nb);
   gd_ode_destroy(&ode);
 }
 
-/* Unlimited steps: the solution is a parabola, dopri5 is exact, the step grows ×10 per
- * step, so several bounces can fall inside one step after an event (the restart probe
- * must find them). */
+/* Unlimited steps: the solution is a parabola, both steppers are exact, the step grows by
+ * facmax (×10 dopri5, ×6 dop853) per step, so several bounces can fall inside one step
+ * after an event (the restart probe must find them). */
 static void test_ball_unlimited_steps(void **state) {
   (void)state;
   run_ball(0.0, 1e-8);
@@ -181,7 +204,7 @@ static void test_oscillator_zeros(void **state) {
                        .events = osc2_g,
                        .on_event = osc2_on_event,
                        .ctx = &c};
-  gd_ode_params p = gd_ode_params_default();
+  gd_ode_params p = test_params();
   p.rtol = 1e-12;
   p.atol = 1e-14;
   p.event_tol = 1e-10; /* s */
@@ -205,9 +228,9 @@ static void test_oscillator_zeros(void **state) {
     const int expect = (m % 4 == 1 || m % 4 == 0) ? -1 : 1;
     assert_int_equal(c.log.dir[k], expect);
   }
-  print_message("oscillator: %zu events, max |t − (k+1)π/2| = %.3e s; dense err %.3e, "
+  print_message("%s oscillator: %zu events, max |t − (k+1)π/2| = %.3e s; dense err %.3e, "
                 "%zu observer calls\n",
-                c.log.n, emax, c.dense_err, c.nobs);
+                g_method, c.log.n, emax, c.dense_err, c.nobs);
   /* event_tol + the solution's own error (rtol·t / |x'| ≈ 3e-11 at t = 32): 2e-10 s. */
   assert_true(emax <= p.event_tol + 1e-10);
   assert_true(c.contiguous);
@@ -216,7 +239,7 @@ static void test_oscillator_zeros(void **state) {
   gd_ode_destroy(&ode);
 }
 
-/* ---- Several thresholds crossed inside one huge step: y' = 1 (exact for dopri5, the
+/* ---- Several thresholds crossed inside one huge step: y' = 1 (exact for both steppers, the
  * step grows ×10 per step); g_i = y − c_i. Events must come earliest first, exactly. */
 static int ramp_rhs(double t, const double *y, double *f, void *ctx) {
   (void)t;
@@ -253,7 +276,8 @@ static void test_earliest_first(void **state) {
                        .ctx = &log};
   gd_ode *ode = NULL;
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
+  const gd_ode_params p = test_params();
+  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
   const double y0 = 0.0;
   gd_ode_reset(ode, 0.0, &y0);
   assert_int_equal(gd_ode_advance(ode, 100.0, NULL, NULL, &err), GD_OK);
@@ -269,8 +293,8 @@ static void test_earliest_first(void **state) {
   assert_true(fabs(log.t[1] - 1.5) <= 1e-10);
   assert_true(fabs(log.t[2] - 3.7) <= 1e-10);
   gd_ode_stats st = gd_ode_get_stats(ode);
-  print_message("ramp: %lu steps for 100 s with 3 events at %.15g %.15g %.15g\n",
-                st.steps_accepted, log.t[0], log.t[1], log.t[2]);
+  print_message("%s ramp: %lu steps for 100 s with 3 events at %.15g %.15g %.15g\n",
+                g_method, st.steps_accepted, log.t[0], log.t[1], log.t[2]);
   gd_ode_destroy(&ode);
 }
 
@@ -317,7 +341,8 @@ static void test_mode_switch(void **state) {
                        .ctx = &c};
   gd_ode *ode = NULL;
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
+  const gd_ode_params p = test_params();
+  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
   const double y0 = 0.5;
   gd_ode_reset(ode, 0.0, &y0);
   assert_int_equal(gd_ode_advance(ode, 10.25, NULL, NULL, &err), GD_OK);
@@ -351,7 +376,7 @@ static void test_simultaneous_events(void **state) {
                        .events = dup_g,
                        .on_event = osc2_on_event,
                        .ctx = &c};
-  gd_ode_params p = gd_ode_params_default();
+  gd_ode_params p = test_params();
   p.rtol = 1e-10;
   gd_ode *ode = NULL;
   gd_error err;
@@ -393,7 +418,8 @@ static void test_observer_stop_at_event(void **state) {
                        .ctx = &c};
   gd_ode *ode = NULL;
   gd_error err;
-  assert_int_equal(gd_ode_create(&sys, NULL, &ode, &err), GD_OK);
+  const gd_ode_params p = test_params();
+  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
   const double y0[2] = {DROP_HEIGHT, 0.0};
   gd_ode_reset(ode, 0.0, y0);
   double t1 = sqrt(2.0 * DROP_HEIGHT / GRAVITY);
@@ -424,7 +450,7 @@ static int slide_rhs(double t, const double *y, double *f, void *ctx) {
 static void test_sliding_mode_bounded(void **state) {
   (void)state;
   gd_ode_system sys = {.dim = 1, .n_events = 1, .rhs = slide_rhs, .events = ball_g};
-  gd_ode_params p = gd_ode_params_default();
+  gd_ode_params p = test_params();
   p.max_steps = 2000;
   gd_ode *ode = NULL;
   gd_error err;
@@ -450,5 +476,7 @@ int main(void) {
       cmocka_unit_test(test_observer_stop_at_event),
       cmocka_unit_test(test_sliding_mode_bounded),
   };
-  return cmocka_run_group_tests(tests, NULL, NULL);
+  const int failed5 = cmocka_run_group_tests_name("events, dopri5", tests, use_dopri5, NULL);
+  const int failed8 = cmocka_run_group_tests_name("events, dop853", tests, use_dop853, NULL);
+  return failed5 + failed8;
 }

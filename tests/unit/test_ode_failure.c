@@ -129,12 +129,106 @@ static void test_nan(void **state) {
   gd_ode_destroy(&ode);
 }
 
+/* The same with dop853: its FSAL stage is evaluated only for an accepted trial, and a
+ * non-finite value there rejects the step as well. */
+static void test_nan_dop853(void **state) {
+  (void)state;
+  gd_ode_system sys = {.dim = 1, .rhs = nan_rhs};
+  gd_ode_params p = gd_ode_params_default();
+  p.method = "dop853";
+  gd_ode *ode = NULL;
+  gd_error err;
+  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
+  const double y0 = 0.0;
+  gd_ode_reset(ode, 0.0, &y0);
+  const gd_status s = gd_ode_advance(ode, 5.0, NULL, NULL, &err);
+  assert_int_equal(s, GD_ENAN);
+  assert_true(fabs(gd_ode_time(ode) - 2.0) <= 1e-12);
+  assert_true(isfinite(gd_ode_state(ode)[0]));
+  gd_ode_destroy(&ode);
+}
+
+/* dop853's dense output evaluates the rhs (3 extra stages). A failure there cannot be
+ * returned by gd_ode_dense (void): it gives NaN and gd_ode_advance returns GD_ERHS right
+ * after the observer; in the event search it is returned at once. y' = 1, y(0) = 0. */
+typedef struct {
+  int fail; /* the next rhs call fails */
+  int observed;
+  double sample;
+} dense_fail_ctx;
+
+static int dense_fail_rhs(double t, const double *y, double *f, void *ctx) {
+  (void)t;
+  (void)y;
+  const dense_fail_ctx *c = ctx;
+  f[0] = 1.0;
+  return c->fail ? 9 : 0;
+}
+
+static int dense_fail_observer(const gd_ode *ode, double t0, double t1, void *ctx) {
+  dense_fail_ctx *c = ctx;
+  if (++c->observed == 3) {
+    c->fail = 1;
+    double y;
+    gd_ode_dense(ode, 0.5 * (t0 + t1), &y);
+    c->sample = y;
+  }
+  return 0;
+}
+
+static int dense_fail_g(double t, const double *y, double *g, void *ctx) {
+  (void)t;
+  dense_fail_ctx *c = ctx;
+  g[0] = y[0] - 0.5;
+  if (y[0] > 0.5) {
+    c->fail = 1; /* the crossing step's dense output (for the root search) fails */
+  }
+  return 0;
+}
+
+static void test_dense_rhs_failure_dop853(void **state) {
+  (void)state;
+  dense_fail_ctx c = {0};
+  gd_ode_system sys = {.dim = 1, .rhs = dense_fail_rhs, .ctx = &c};
+  gd_ode_params p = gd_ode_params_default();
+  p.method = "dop853";
+  p.h_max = 0.01;
+  gd_ode *ode = NULL;
+  gd_error err;
+  assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
+  const double y0 = 0.0;
+  gd_ode_reset(ode, 0.0, &y0);
+  gd_status s = gd_ode_advance(ode, 1.0, dense_fail_observer, &c, &err);
+  assert_int_equal(s, GD_ERHS);
+  assert_non_null(strstr(err.message, "returned 9 in the dense output"));
+  assert_true(isnan(c.sample));
+  assert_int_equal(c.observed, 3);
+  /* reported once: the next call runs (and fails only if the rhs still does) */
+  c.fail = 0;
+  assert_int_equal(gd_ode_advance(ode, 0.1, NULL, NULL, &err), GD_OK);
+  gd_ode_destroy(&ode);
+
+  /* the event search */
+  dense_fail_ctx e = {0};
+  gd_ode_system sev = {
+      .dim = 1, .n_events = 1, .rhs = dense_fail_rhs, .events = dense_fail_g, .ctx = &e};
+  assert_int_equal(gd_ode_create(&sev, &p, &ode, &err), GD_OK);
+  gd_ode_reset(ode, 0.0, &y0);
+  s = gd_ode_advance(ode, 1.0, NULL, NULL, &err);
+  assert_int_equal(s, GD_ERHS);
+  assert_non_null(strstr(err.message, "returned 9 in the dense output"));
+  assert_true(gd_ode_time(ode) < 0.5);
+  gd_ode_destroy(&ode);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_blowup),
       cmocka_unit_test(test_rhs_failure),
       cmocka_unit_test(test_max_steps),
       cmocka_unit_test(test_nan),
+      cmocka_unit_test(test_nan_dop853),
+      cmocka_unit_test(test_dense_rhs_failure_dop853),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
