@@ -74,6 +74,6 @@ sweep:
   peak_prominence: 0.02        # minimum prominence of a reported K_v peak
 
 solver:
-  method: dopri5               # Dormand-Prince 5(4)
+  method: dopri5               # dopri5 (Dormand-Prince 5(4)) | dop853 (8(5,3))
   rtol: 1.0e-8
   atol: 1.0e-12                # on the states: rotations in rad, rates in rad/s

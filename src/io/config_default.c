@@ -88,7 +88,7 @@ static const char default_yaml[] =
     "  peak_prominence: 0.02        # minimum prominence of a reported K_v peak\n"
     "\n"
     "solver:\n"
-    "  method: dopri5               # Dormand-Prince 5(4)\n"
+    "  method: dopri5               # dopri5 (Dormand-Prince 5(4)) | dop853 (8(5,3))\n"
     "  rtol: 1.0e-8\n"
     "  atol: 1.0e-12                # on the states: rotations in rad, rates in rad/s\n";
 

@@ -31,7 +31,7 @@ static const gd_choice contact_models[] = {{"lumped", GD_CONTACT_MODEL_LUMPED, 1
 static const gd_choice record_periods[] = {
     {"revolutions", 0, 1}, {"excitation_period", 1, 1}, {NULL, 0, 0}};
 static const gd_choice booleans[] = {{"false", 0, 1}, {"true", 1, 1}, {NULL, 0, 0}};
-static const gd_choice solver_methods[] = {{"dopri5", 0, 1}, {NULL, 0, 0}};
+static const gd_choice solver_methods[] = {{"dopri5", 0, 1}, {"dop853", 0, 1}, {NULL, 0, 0}};
 static const gd_choice relief_shapes[] = {
     {"linear", GD_RELIEF_LINEAR, 1}, {"parabolic", GD_RELIEF_PARABOLIC, 1}, {NULL, 0, 0}};
 
@@ -211,7 +211,9 @@ static const gd_config_key schema[] = {
          "Minimum prominence of a K_v peak that is reported."),
 
     CHOICE("solver.method", "dopri5", solver_methods, GD_STORE_CSTR, OFF(sweep.steady.ode.method),
-           0, "Time integrator: dopri5 (Dormand-Prince 5(4) with dense output)."),
+           0, "Time integrator: dopri5 (Dormand-Prince 5(4) with dense output, the paper's RK "
+              "4(5)) or dop853 (Hairer's Dormand-Prince 8(5,3) with 7th-order dense output; "
+              "fewer, costlier steps at tight tolerances; docs/solver.md)."),
     REAL("solver.rtol", "-", GD_ONE, "1.0e-8", X, 0, 0.1, X, sweep.steady.ode.rtol,
          "Relative tolerance of the integrator."),
     REAL("solver.atol", "-", GD_ONE, "1.0e-12", X, 0, 0, N, sweep.steady.ode.atol,
