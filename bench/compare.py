@@ -93,7 +93,9 @@ def main():
     print()
     print("Same sweep, same tolerance (rtol %s, atol %s): %d points, %d mesh cycles"
           % (sj.get("rtol", "1e-8"), sj.get("atol", "1e-12"), sj["points"], cycles))
-    print("%-34s %16s %16s" % ("", "SciPy RK45", "geardyn dopri5"))
+    sp_label = "SciPy " + sj.get("method", "RK45")
+    gd_label = "geardyn " + gj.get("inputs", {}).get("solver", {}).get("method", "dopri5")
+    print("%-34s %16s %16s" % ("", sp_label, gd_label))
     print("%-34s %16.3f %16.3f" % ("wall time, s", t_sp, t_gd))
     if t_gd_run:
         print("%-34s %16.3f %16.3f" % ("compute time, s (sweep loop)", t_sp, t_gd_run))

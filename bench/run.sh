@@ -4,7 +4,11 @@
 #      tolerance: K_v point by point (must agree within 1 %), speed ratio, steps per mesh
 #      cycle, ns per right-hand-side evaluation;
 #  (b) wall time of `geardyn demo` (the full study) against the 10 s target;
-#  (c) peak RSS of geardyn for two cycle counts (memory must not grow with cycles).
+#  (c) peak RSS of geardyn for two cycle counts (memory must not grow with cycles);
+#  (e) with BENCH_DOP853=1: the sweep of (a) with the 8th-order methods, SciPy
+#      solve_ivp(DOP853) against `geardyn --set solver.method=dop853`: like-for-like speed
+#      ratio, steps of all four runs, K_v of dop853 against SciPy DOP853 (1 %) and against
+#      geardyn's own dopri5 run of (a). SciPy DOP853 adds about half a minute.
 # Exit status: 0 ok, 1 K_v disagreement > 1 %, 2 a run failed.
 # Sizes can be changed with BENCH_POINTS, BENCH_SETTLE, BENCH_RECORD, BENCH_FROM_RPM,
 # BENCH_TO_RPM, BENCH_RAMP; BENCH_KEEP=DIR keeps the outputs there.
@@ -95,6 +99,53 @@ printf "%-40s %7s kB\n" "$MEM_CYCLES_LONG + $MEM_CYCLES_LONG" "$R2"
 awk -v a="$R1" -v b="$R2" -v c1="$MEM_CYCLES_SHORT" -v c2="$MEM_CYCLES_LONG" 'BEGIN {
   d = b - a; printf "growth: %+d kB for %d more cycles per point (%.1f bytes/cycle): %s\n",
   d, 2 * (c2 - c1), d * 1024.0 / (2 * (c2 - c1)), (d < 1024) ? "independent of cycles" : "GROWS" }'
+
+if [ "${BENCH_DOP853:-0}" = 1 ]; then
+  echo
+  echo "== (e) the sweep of (a) with DOP853: SciPy solve_ivp(DOP853) vs geardyn --set solver.method=dop853"
+  t0=$(now)
+  if ! "$GD" sweep "$CASE" "${SWEEP_SET[@]}" --set solver.method=dop853 --out "$TMP/gd853" \
+      --quiet > "$TMP/gd853.stdout"; then
+    echo "bench: geardyn sweep (dop853) failed" >&2; exit 2
+  fi
+  t1=$(now)
+  T_GD853=$(elapsed "$t0" "$t1")
+  echo "geardyn dop853: $T_GD853 s; SciPy solve_ivp(DOP853) running ..."
+  "$PY" "$HERE/scipy_model.py" sweep --from-rpm "$FROM" --to-rpm "$TO" --points "$POINTS" \
+    --settle "$SETTLE" --record "$RECORD" --set ramp="$RAMP" --method DOP853 \
+    --csv "$TMP/scipy853.csv" --json "$TMP/scipy853.json" --quiet
+  set +e
+  "$PY" "$HERE/compare.py" --scipy-csv "$TMP/scipy853.csv" --scipy-json "$TMP/scipy853.json" \
+    --geardyn-csv "$TMP/gd853/sweep.csv" --geardyn-json "$TMP/gd853/summary.json" \
+    --geardyn-seconds "$T_GD853" --table "$TMP/kv_compare_dop853.csv"
+  KV853_STATUS=$?
+  set -e
+  if [ "$KV853_STATUS" -ge 2 ]; then exit 2; fi
+  if [ "$KV853_STATUS" -ne 0 ]; then KV_STATUS=1; fi
+  # steps of the four runs and geardyn dop853 against geardyn dopri5 (same recorder)
+  "$PY" - "$TMP" <<'PYEOF'
+import csv, json, sys
+d = sys.argv[1]
+def js(p): return json.load(open(d + "/" + p))
+def kv(p): return {(r["direction"], round(float(r["speed_rpm"]), 6)): float(r["dynamic_factor"])
+                   for r in csv.DictReader(open(d + "/" + p))}
+runs = [("SciPy RK45", js("scipy.json")), ("SciPy DOP853", js("scipy853.json")),
+        ("geardyn dopri5", js("gd/summary.json")), ("geardyn dop853", js("gd853/summary.json"))]
+print("%-16s %12s %14s %10s %8s" % ("", "steps", "rhs evals", "compute, s", "retries"))
+for name, j in runs:
+    t = j.get("wall_time_s", j.get("run_time_s"))
+    print("%-16s %12d %14d %10.3f %8s" % (name, j["steps"], j["rhs_evals"], t,
+                                         j.get("missed_event_retries", "")))
+print("(retries: SciPy calls redone with a step bound after a missed contact event)")
+a, b = kv("gd/sweep.csv"), kv("gd853/sweep.csv")
+worst = max((abs(b[k] - a[k]) / a[k], k) for k in a)
+print("geardyn dop853 vs geardyn dopri5: max relative K_v difference %.3e at %s" % worst)
+sp5, sp8 = js("scipy.json")["wall_time_s"], js("scipy853.json")["wall_time_s"]
+g5, g8 = js("gd/summary.json")["run_time_s"], js("gd853/summary.json")["run_time_s"]
+print("compute time dopri5/dop853: SciPy %.2f x, geardyn %.2f x; like-for-like ratio "
+      "SciPy DOP853 / geardyn dop853 (compute): %.3g x" % (sp5 / sp8, g5 / g8, sp8 / g8))
+PYEOF
+fi
 
 echo
 if [ "$KV_STATUS" -ne 0 ]; then

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 # geardyn benchmark peer: the lumped spur-pair model written the way a user would write it
-# with SciPy (solve_ivp, RK45 = Dormand–Prince 5(4)), independently of the C sources.
+# with SciPy (solve_ivp, RK45 = Dormand–Prince 5(4), or with --method DOP853 Hairer's
+# Dormand–Prince 8(5,3)), independently of the C sources.
 #
 # Sources of every formula (nothing here is taken from geardyn's C code):
 #   - DESIGN.md "Definitions" and the header comment of include/geardyn/gd_dynamics.h
@@ -16,7 +17,7 @@
 # Usage:
 #   /usr/bin/python3 bench/scipy_model.py constants [--json]
 #   /usr/bin/python3 bench/scipy_model.py sweep --from-rpm 100 --to-rpm 9000 --points 20 \
-#       --settle 50 --record 20 --csv out.csv --json out.json
+#       --settle 50 --record 20 --csv out.csv --json out.json [--method DOP853]
 # Call /usr/bin/python3 explicitly: the python3 first on PATH does not see Debian's SciPy.
 # SPDX-License-Identifier: GPL-3.0-or-later
 
@@ -42,6 +43,9 @@ N_PER_MM_UM = 1.0e9   # 1 N/(mm·µm) = 1e9 N/m²
 
 # Contact modes (the branch of the force law), as in gd_dynamics.h.
 FLANK, LOSS, BACK = 0, 1, 2
+# A call that ends farther than this fraction of j_n outside its mode's branch has missed an
+# event (rounding at a root stays far below: x ~ 1e-5 m, rtol 1e-8).
+MODE_TOL_REL = 1.0e-6
 
 # The paper's Table-1 pair (DESIGN.md "Input file" defaults), SI.
 DEFAULT_CASE = {
@@ -207,9 +211,10 @@ class Pair:
 
 
 class Model:
-    """The 4-state model of gd_dynamics.h, integrated with solve_ivp(RK45)."""
+    """The 4-state model of gd_dynamics.h, integrated with solve_ivp (RK45 or DOP853)."""
 
-    def __init__(self, pair, rtol, atol, samples_per_cycle=64, reuse_step=True):
+    def __init__(self, pair, rtol, atol, samples_per_cycle=64, reuse_step=True,
+                 method="RK45"):
         self.g = pair
         c = pair.case
         self.T1 = c["torque"]
@@ -221,10 +226,12 @@ class Model:
         self.rtol, self.atol = rtol, atol
         self.spc = samples_per_cycle
         self.reuse_step = reuse_step
+        self.method = method
         self.rhs_calls = 0
         self.steps = 0
         self.events = 0
         self.ivp_calls = 0
+        self.retries = 0
         self.h_last = None
         # c(p) = 2 zeta k(p) sqrt(m_e/k_mean) (proportional) or 2 zeta sqrt(k_mean m_e)
         self.cfac = 2.0 * self.zeta * math.sqrt(pair.m_e / pair.k_mean)
@@ -313,6 +320,17 @@ class Model:
             return LOSS
         return BACK
 
+    def off_mode(self, t, y, mode, fm, p0):
+        """The state is clearly (by more than 1e-6 j_n) outside the branch of `mode`."""
+        x = (self.g.rb1 * y[0] + self.g.rb2 * y[1]
+             + self.A * math.sin(2.0 * math.pi * (p0 + fm * t) + self.psi))
+        tol = MODE_TOL_REL * self.jn
+        if mode == FLANK:
+            return x < -tol
+        if mode == LOSS:
+            return x > tol or x < -self.jn - tol
+        return x > -self.jn + tol
+
     def static_state(self, p0=0.0):
         e0 = self.A * math.sin(2.0 * math.pi * p0 + self.psi)
         return np.array([(self.g.F_s / self.g.k_mean - e0) / self.g.rb1, 0.0, 0.0, 0.0])
@@ -345,20 +363,33 @@ class Model:
             kb = (k2 - k1) / (t2 - t1)
             k = (k1 - kb * t1, kb)
             recording = t >= t_rec * (1.0 - 1e-14) and settle >= 0 and tmid > t_rec
+            max_step = math.inf
             while t < ts:
                 rhs, evs = self._make(k, mode, fm, p0)
                 kw = {}
                 if self.reuse_step and self.h_last is not None:
-                    kw["first_step"] = min(self.h_last, ts - t)
-                sol = solve_ivp(rhs, (t, ts), y, method="RK45", rtol=self.rtol,
+                    kw["first_step"] = min(self.h_last, ts - t, max_step)
+                sol = solve_ivp(rhs, (t, ts), y, method=self.method, rtol=self.rtol,
                                 atol=self.atol, events=[e for e, _ in evs],
-                                dense_output=recording, **kw)
+                                dense_output=recording, max_step=max_step, **kw)
                 self.ivp_calls += 1
                 if sol.status < 0:
                     raise RuntimeError("solve_ivp failed at %g rpm, t = %g: %s"
                                        % (rpm, t, sol.message))
                 nst = len(sol.t) - 1
                 self.steps += nst
+                if sol.status == 0 and nst >= 1 and self.off_mode(sol.t[-1], sol.y[:, -1],
+                                                                  mode, fm, p0):
+                    # solve_ivp sees an event only as a sign change between step ends: x
+                    # crossing 0 and back within one step (a short contact re-entry, more
+                    # likely with DOP853's long steps) is missed and the call ends in the
+                    # wrong mode (for ever: the gears fly apart). Redo the call with a step
+                    # bound, as a careful user would (counted in missed_event_retries).
+                    self.retries += 1
+                    max_step = float(np.diff(sol.t).max()) / 4.0
+                    if max_step <= 1e-12 * (ts - t):
+                        raise RuntimeError("mode inconsistent at %g rpm, t = %g" % (rpm, t))
+                    continue
                 if nst >= 1:
                     # the last step may be cut by an event or t_bound: use the one before
                     hs = np.diff(sol.t)
@@ -456,6 +487,8 @@ def main(argv=None):
     a_s.add_argument("--directions", default="up,down")
     a_s.add_argument("--rtol", type=float, default=DEFAULT_CASE["rtol"])
     a_s.add_argument("--atol", type=float, default=DEFAULT_CASE["atol"])
+    a_s.add_argument("--method", choices=("RK45", "DOP853"), default="RK45",
+                     help="solve_ivp method (RK45 = Dormand-Prince 5(4), DOP853 = 8(5,3))")
     a_s.add_argument("--no-reuse-step", action="store_true",
                      help="let solve_ivp pick the first step after every restart")
     a_s.add_argument("--csv", help="write the sweep table here")
@@ -484,7 +517,8 @@ def main(argv=None):
                 print("%-32s %s" % (k, v))
         return 0
 
-    model = Model(pair, args.rtol, args.atol, args.samples, not args.no_reuse_step)
+    model = Model(pair, args.rtol, args.atol, args.samples, not args.no_reuse_step,
+                  args.method)
     dirs = tuple(args.directions.split(","))
     prog = None
     if not args.quiet:
@@ -499,6 +533,7 @@ def main(argv=None):
     cycles = len(res) * (args.settle + args.record)
     summary = {
         "wall_time_s": wall,
+        "method": args.method,
         "rtol": args.rtol,
         "atol": args.atol,
         "settle_cycles": args.settle,
@@ -510,6 +545,7 @@ def main(argv=None):
         "rhs_evals": model.rhs_calls,
         "events": model.events,
         "solve_ivp_calls": model.ivp_calls,
+        "missed_event_retries": model.retries,
         "steps_per_mesh_cycle": model.steps / cycles,
         "ns_per_rhs_eval_total": wall / model.rhs_calls * 1e9,
         "ns_per_bare_rhs_call": time_rhs(pair),
