@@ -350,7 +350,7 @@ dop853_step_n(const gd_ode_system *sys, size_t n, double t, double h, const doub
   return 0;
 }
 
-__attribute__((target_clones("avx2", "default"))) static int
+static int
 dop853_step(const gd_ode_system *sys, double t, double h, const double *y, double *const *k,
             double *ynew, double *ytmp, double rtol, double atol, double *err,
             unsigned long *nfev) {
