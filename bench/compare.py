@@ -45,6 +45,8 @@ def main():
     ap.add_argument("--geardyn-csv", required=True)
     ap.add_argument("--geardyn-json", required=True)
     ap.add_argument("--geardyn-seconds", type=float, required=True)
+    ap.add_argument("--geardyn-compute-seconds", type=float,
+                    help="compute time to compare (default: run_time_s of the summary)")
     ap.add_argument("--kv-tol", type=float, default=0.01)
     ap.add_argument("--table", help="also write the point table (CSV) here")
     a = ap.parse_args()
@@ -89,7 +91,7 @@ def main():
     cycles = sj["mesh_cycles"]
     gd_steps = find_key(gj, "steps")
     gd_rhs = find_key(gj, "rhs_evals")
-    t_gd_run = find_key(gj, "run_time_s")
+    t_gd_run = a.geardyn_compute_seconds or find_key(gj, "run_time_s")
     print()
     print("Same sweep, same tolerance (rtol %s, atol %s): %d points, %d mesh cycles"
           % (sj.get("rtol", "1e-8"), sj.get("atol", "1e-12"), sj["points"], cycles))
@@ -120,9 +122,10 @@ def main():
     print("speed ratio SciPy / geardyn: %.3g x   (target >= 300 x: %s)"
           % (ratio, "met" if ratio >= 300 else "NOT met"))
     print("  (SciPy: the sweep loop; geardyn: the whole process, incl. start-up, input, CSV,")
-    print("   JSON and plots, timed with date +%s.%N around it)")
+    print("   JSON and plots, timed with date +%s.%N around it; run.sh passes the median of")
+    print("   BENCH_GD_RUNS runs)")
     if t_gd_run:
-        print("compute-only ratio (SciPy sweep loop / geardyn summary.json run_time_s %.3f s): "
+        print("compute-only ratio (SciPy sweep loop / geardyn sweep loop, run_time_s %.3f s): "
               "%.3g x" % (t_gd_run, t_sp / t_gd_run))
     print("max relative K_v difference: %.3e at %s   (limit %.0f %%: %s)"
           % (worst[0], worst[1], 100 * a.kv_tol, "ok" if worst[0] <= a.kv_tol else "FAILED"))

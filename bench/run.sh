@@ -11,7 +11,8 @@
 #      geardyn's own dopri5 run of (a). SciPy DOP853 adds about half a minute.
 # Exit status: 0 ok, 1 K_v disagreement > 1 %, 2 a run failed.
 # Sizes can be changed with BENCH_POINTS, BENCH_SETTLE, BENCH_RECORD, BENCH_FROM_RPM,
-# BENCH_TO_RPM, BENCH_RAMP; BENCH_KEEP=DIR keeps the outputs there.
+# BENCH_TO_RPM, BENCH_RAMP; BENCH_GD_RUNS (default 5) geardyn runs in (a), the median
+# compared; BENCH_KEEP=DIR keeps the outputs there.
 # SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 
@@ -25,6 +26,7 @@ TO=${BENCH_TO_RPM:-9000}
 POINTS=${BENCH_POINTS:-30}
 SETTLE=${BENCH_SETTLE:-100}
 RECORD=${BENCH_RECORD:-20}
+GD_RUNS=${BENCH_GD_RUNS:-5}   # geardyn runs of (a); the median is compared
 RAMP=${BENCH_RAMP:-0.1}   # mesh_stiffness.ramp_fraction (geardyn's default; 0 = ISO square wave)
 DEMO_TARGET_S=10      # issue target for `geardyn demo` on a 2-core machine
 # (c): a short and a long run of the same two speeds; only the number of cycles changes
@@ -54,19 +56,30 @@ SWEEP_SET=(--set sweep.from_rpm="$FROM" --set sweep.to_rpm="$TO" --set sweep.poi
 
 echo "== geardyn benchmark: $("$GD" --version 2>/dev/null || echo geardyn), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "== (a) sweep ${FROM}..${TO} rpm, $POINTS points up and down, settle $SETTLE + record $RECORD cycles, ramp_fraction $RAMP"
-t0=$(now)
-if ! "$GD" sweep "$CASE" "${SWEEP_SET[@]}" --out "$TMP/gd" --quiet > "$TMP/gd.stdout"; then
-  echo "bench: geardyn sweep failed" >&2; exit 2
-fi
-t1=$(now)
-T_GD=$(elapsed "$t0" "$t1")
-echo "geardyn: $T_GD s; SciPy solve_ivp(RK45) running (about a minute or two) ..."
+# geardyn's run is short (~0.3 s) next to SciPy's (~1.5 min), so one other process on the
+# shared machine can double it: run it GD_RUNS times (identical results) and take the median
+# of the wall times and of the compute times (summary.json run_time_s).
+WALLS=(); COMPS=()
+for ((i = 1; i <= GD_RUNS; i++)); do
+  t0=$(now)
+  if ! "$GD" sweep "$CASE" "${SWEEP_SET[@]}" --out "$TMP/gd" --quiet > "$TMP/gd.stdout"; then
+    echo "bench: geardyn sweep failed" >&2; exit 2
+  fi
+  t1=$(now)
+  WALLS+=("$(elapsed "$t0" "$t1")")
+  COMPS+=("$("$PY" -c 'import json,sys; print(json.load(open(sys.argv[1]))["run_time_s"])' "$TMP/gd/summary.json")")
+done
+median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+T_GD=$(median "${WALLS[@]}")
+T_GD_RUN=$(median "${COMPS[@]}")
+echo "geardyn, $GD_RUNS runs: wall ${WALLS[*]} s (median $T_GD); compute ${COMPS[*]} s (median $T_GD_RUN)"
+echo "SciPy solve_ivp(RK45) running (about a minute or two) ..."
 "$PY" "$HERE/scipy_model.py" sweep --from-rpm "$FROM" --to-rpm "$TO" --points "$POINTS" \
   --settle "$SETTLE" --record "$RECORD" --set ramp="$RAMP" --csv "$TMP/scipy.csv" --json "$TMP/scipy.json" --quiet
 set +e
 "$PY" "$HERE/compare.py" --scipy-csv "$TMP/scipy.csv" --scipy-json "$TMP/scipy.json" \
   --geardyn-csv "$TMP/gd/sweep.csv" --geardyn-json "$TMP/gd/summary.json" \
-  --geardyn-seconds "$T_GD" --table "$TMP/kv_compare.csv"
+  --geardyn-seconds "$T_GD" --geardyn-compute-seconds "$T_GD_RUN" --table "$TMP/kv_compare.csv"
 KV_STATUS=$?
 set -e
 if [ "$KV_STATUS" -ge 2 ]; then exit 2; fi
