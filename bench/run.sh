@@ -7,12 +7,17 @@
 #  (c) peak RSS of geardyn for two cycle counts (memory must not grow with cycles);
 #  (d) `geardyn demo` with the tooth-mechanics stiffness and Xu–Kahraman friction (lumped,
 #      lumped load-dependent, per-pair load-dependent) against the iso6336 lumped demo:
-#      wall and CPU time ratios against the issue's target of 3x.
+#      wall and CPU time ratios against the issue's target of 3x;
+#  (e) with BENCH_DOP853=1 (and part a): the sweep of (a) with the 8th-order methods, SciPy
+#      solve_ivp(DOP853) against `geardyn --set solver.method=dop853`: like-for-like speed
+#      ratio, steps of all four runs, K_v of dop853 against SciPy DOP853 (1 %) and against
+#      geardyn's own dopri5 run of (a). SciPy DOP853 adds about half a minute.
 # Exit status: 0 ok, 1 K_v disagreement > 1 %, 2 a run failed.
 # Sizes can be changed with BENCH_POINTS, BENCH_SETTLE, BENCH_RECORD, BENCH_FROM_RPM,
-# BENCH_TO_RPM, BENCH_RAMP; BENCH_KEEP=DIR keeps the outputs there; BENCH_PARTS selects
-# the parts (default abcd, e.g. BENCH_PARTS=d); BENCH_D_REPEAT runs (d) that many times and
-# keeps each configuration's fastest run (default 1).
+# BENCH_TO_RPM, BENCH_RAMP; BENCH_GD_RUNS (default 5) geardyn runs in (a), the median
+# compared; BENCH_KEEP=DIR keeps the outputs there; BENCH_PARTS selects the parts (default
+# abcd, e.g. BENCH_PARTS=d); BENCH_D_REPEAT runs (d) that many times and keeps each
+# configuration's fastest run (default 1).
 # SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 
@@ -26,6 +31,7 @@ TO=${BENCH_TO_RPM:-9000}
 POINTS=${BENCH_POINTS:-30}
 SETTLE=${BENCH_SETTLE:-100}
 RECORD=${BENCH_RECORD:-20}
+GD_RUNS=${BENCH_GD_RUNS:-5}   # geardyn runs of (a); the median is compared
 RAMP=${BENCH_RAMP:-0.1}   # mesh_stiffness.ramp_fraction (geardyn's default; 0 = ISO square wave)
 DEMO_TARGET_S=10      # issue target for `geardyn demo` on a 2-core machine
 PE_TARGET_RATIO=3     # issue 3: potential_energy + friction demo within 3x of iso6336 lumped
@@ -61,19 +67,30 @@ echo "== geardyn benchmark: $("$GD" --version 2>/dev/null || echo geardyn), $(np
 KV_STATUS=0
 if has_part a; then
 echo "== (a) sweep ${FROM}..${TO} rpm, $POINTS points up and down, settle $SETTLE + record $RECORD cycles, ramp_fraction $RAMP"
-t0=$(now)
-if ! "$GD" sweep "$CASE" "${SWEEP_SET[@]}" --out "$TMP/gd" --quiet > "$TMP/gd.stdout"; then
-  echo "bench: geardyn sweep failed" >&2; exit 2
-fi
-t1=$(now)
-T_GD=$(elapsed "$t0" "$t1")
-echo "geardyn: $T_GD s; SciPy solve_ivp(RK45) running (about a minute or two) ..."
+# geardyn's run is short (~0.3 s) next to SciPy's (~1.5 min), so one other process on the
+# shared machine can double it: run it GD_RUNS times (identical results) and take the median
+# of the wall times and of the compute times (summary.json run_time_s).
+WALLS=(); COMPS=()
+for ((i = 1; i <= GD_RUNS; i++)); do
+  t0=$(now)
+  if ! "$GD" sweep "$CASE" "${SWEEP_SET[@]}" --out "$TMP/gd" --quiet > "$TMP/gd.stdout"; then
+    echo "bench: geardyn sweep failed" >&2; exit 2
+  fi
+  t1=$(now)
+  WALLS+=("$(elapsed "$t0" "$t1")")
+  COMPS+=("$("$PY" -c 'import json,sys; print(json.load(open(sys.argv[1]))["run_time_s"])' "$TMP/gd/summary.json")")
+done
+median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+T_GD=$(median "${WALLS[@]}")
+T_GD_RUN=$(median "${COMPS[@]}")
+echo "geardyn, $GD_RUNS runs: wall ${WALLS[*]} s (median $T_GD); compute ${COMPS[*]} s (median $T_GD_RUN)"
+echo "SciPy solve_ivp(RK45) running (about a minute or two) ..."
 "$PY" "$HERE/scipy_model.py" sweep --from-rpm "$FROM" --to-rpm "$TO" --points "$POINTS" \
   --settle "$SETTLE" --record "$RECORD" --set ramp="$RAMP" --csv "$TMP/scipy.csv" --json "$TMP/scipy.json" --quiet
 set +e
 "$PY" "$HERE/compare.py" --scipy-csv "$TMP/scipy.csv" --scipy-json "$TMP/scipy.json" \
   --geardyn-csv "$TMP/gd/sweep.csv" --geardyn-json "$TMP/gd/summary.json" \
-  --geardyn-seconds "$T_GD" --table "$TMP/kv_compare.csv"
+  --geardyn-seconds "$T_GD" --geardyn-compute-seconds "$T_GD_RUN" --table "$TMP/kv_compare.csv"
 KV_STATUS=$?
 set -e
 if [ "$KV_STATUS" -ge 2 ]; then exit 2; fi
@@ -112,6 +129,54 @@ awk -v a="$R1" -v b="$R2" -v c1="$MEM_CYCLES_SHORT" -v c2="$MEM_CYCLES_LONG" 'BE
   d, 2 * (c2 - c1), d * 1024.0 / (2 * (c2 - c1)), (d < 1024) ? "independent of cycles" : "GROWS" }'
 echo
 fi
+
+if [ "${BENCH_DOP853:-0}" = 1 ] && has_part a; then
+  echo "== (e) the sweep of (a) with DOP853: SciPy solve_ivp(DOP853) vs geardyn --set solver.method=dop853"
+  t0=$(now)
+  if ! "$GD" sweep "$CASE" "${SWEEP_SET[@]}" --set solver.method=dop853 --out "$TMP/gd853" \
+      --quiet > "$TMP/gd853.stdout"; then
+    echo "bench: geardyn sweep (dop853) failed" >&2; exit 2
+  fi
+  t1=$(now)
+  T_GD853=$(elapsed "$t0" "$t1")
+  echo "geardyn dop853: $T_GD853 s; SciPy solve_ivp(DOP853) running ..."
+  "$PY" "$HERE/scipy_model.py" sweep --from-rpm "$FROM" --to-rpm "$TO" --points "$POINTS" \
+    --settle "$SETTLE" --record "$RECORD" --set ramp="$RAMP" --method DOP853 \
+    --csv "$TMP/scipy853.csv" --json "$TMP/scipy853.json" --quiet
+  set +e
+  "$PY" "$HERE/compare.py" --scipy-csv "$TMP/scipy853.csv" --scipy-json "$TMP/scipy853.json" \
+    --geardyn-csv "$TMP/gd853/sweep.csv" --geardyn-json "$TMP/gd853/summary.json" \
+    --geardyn-seconds "$T_GD853" --table "$TMP/kv_compare_dop853.csv"
+  KV853_STATUS=$?
+  set -e
+  if [ "$KV853_STATUS" -ge 2 ]; then exit 2; fi
+  if [ "$KV853_STATUS" -ne 0 ]; then KV_STATUS=1; fi
+  # steps of the four runs and geardyn dop853 against geardyn dopri5 (same recorder)
+  "$PY" - "$TMP" <<'PYEOF'
+import csv, json, sys
+d = sys.argv[1]
+def js(p): return json.load(open(d + "/" + p))
+def kv(p): return {(r["direction"], round(float(r["speed_rpm"]), 6)): float(r["dynamic_factor"])
+                   for r in csv.DictReader(open(d + "/" + p))}
+runs = [("SciPy RK45", js("scipy.json")), ("SciPy DOP853", js("scipy853.json")),
+        ("geardyn dopri5", js("gd/summary.json")), ("geardyn dop853", js("gd853/summary.json"))]
+print("%-16s %12s %14s %10s %8s" % ("", "steps", "rhs evals", "compute, s", "retries"))
+for name, j in runs:
+    t = j.get("wall_time_s", j.get("run_time_s"))
+    print("%-16s %12d %14d %10.3f %8s" % (name, j["steps"], j["rhs_evals"], t,
+                                         j.get("missed_event_retries", "")))
+print("(retries: SciPy calls redone with a step bound after a missed contact event)")
+a, b = kv("gd/sweep.csv"), kv("gd853/sweep.csv")
+worst = max((abs(b[k] - a[k]) / a[k], k) for k in a)
+print("geardyn dop853 vs geardyn dopri5: max relative K_v difference %.3e at %s" % worst)
+sp5, sp8 = js("scipy.json")["wall_time_s"], js("scipy853.json")["wall_time_s"]
+g5, g8 = js("gd/summary.json")["run_time_s"], js("gd853/summary.json")["run_time_s"]
+print("compute time dopri5/dop853: SciPy %.2f x, geardyn %.2f x; like-for-like ratio "
+      "SciPy DOP853 / geardyn dop853 (compute): %.3g x" % (sp5 / sp8, g5 / g8, sp8 / g8))
+PYEOF
+  echo
+fi
+
 
 if has_part d; then
 echo "== (d) geardyn demo with potential_energy stiffness + xu_kahraman friction vs iso6336 lumped"

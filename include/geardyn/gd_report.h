@@ -37,12 +37,8 @@ void gd_outdir_destroy(gd_outdir **od);
  *  increasing speed, then down rows in decreasing speed (the order they were run). */
 gd_status gd_write_sweep_csv(const char *path, const gd_sweep_result *r, gd_error *err);
 
-/** stiffness.csv: mesh_phase,stiffness_N_per_m,pairs_in_contact — n points over [0, 1)
- *  (a valid table_file). */
-gd_status gd_write_stiffness_csv(const char *path, const gd_stiffness *s, size_t n,
-                                 gd_error *err);
-
-/** stiffness.csv with the tooth-mechanics columns (docs/output.md): mesh_phase,
+/** stiffness.csv (a valid table_file: n points over [0, 1)) with the tooth-mechanics
+ *  columns (docs/output.md): mesh_phase,
  *  stiffness_N_per_m (the model s), pairs_in_contact, loaded_ste_um, load_share_1..m
  *  (m = max(3, most pairs in contact), pair 1 the newest), secant_stiffness_N_per_m,
  *  tangent_stiffness_N_per_m, {pinion,gear}_{bending,foundation,contact,body}_um,
@@ -95,8 +91,16 @@ gd_status gd_write_sweep_summary(const char *path, const gd_config *cfg, const g
                                  double run_time_s, gd_error *err);
 
 /* ---- plots --------------------------------------------------------------------------- */
-/** True if PLplot has the pngcairo and svgcairo devices (plplot-driver-cairo). */
+/** True if PLplot has its cairo devices (plplot-driver-cairo; geardyn draws with
+ *  extcairo). */
 int gd_plot_available(void);
+
+/** Optional: the one-time set-up of plotting in a process — PLplot's cairo driver,
+ *  fontconfig's configuration, the fonts and glyphs of the plots — done ahead by drawing one
+ *  page that is not written. Otherwise the first plot pays it (~25 ms, bench/README.md).
+ *  Meant for an idle thread while the computation runs (`geardyn sweep` does that). Takes
+ *  the plotting lock; does nothing without the cairo driver. */
+void gd_plot_warm_up(void);
 
 /** sweep.png + sweep.svg from a path without extension ("out/sweep"): K_v against speed
  *  (rpm), up and down in two colours, main resonance and its 0.5/1.5/2 multiples marked,

@@ -6,6 +6,7 @@
  * Recorded quantities are taken on a uniform grid of `samples_per_cycle` dense-output
  * samples per mesh cycle (DTE, time fractions, spectrum) plus every step end (extrema).
  * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "core/fminmax.h"
 #include "analysis/steady_impl.h"
 
 #include <float.h>
@@ -64,10 +65,8 @@ gd_steady_params gd_steady_params_default(void) {
 typedef struct {
   const gd_model *m;
   double x_tol;            /* m, see GD_CONTACT_CONSISTENCY_REL */
-  double x_tol_step;       /* m, x_tol plus the share of the motion over the current step */
   double backlash;         /* m */
   int inconsistent;        /* a step ended on the wrong side for the contact state */
-  int per_pair;            /* contact.model per_pair: check each pair's mode */
   unsigned long segment;   /* index of the current integration segment */
   int n_prev;              /* uniform samples kept for the parabolic refinement (0…2) */
   double prev_f[2], prev_dte[2];
@@ -113,15 +112,15 @@ static void refine_extrema(gd_recorder *r, const gd_model_obs *o) {
       r->prev_contact[0] == o->contact && r->prev_contact[1] == o->contact) {
     const double f0 = r->prev_f[0], f1 = r->prev_f[1], f2 = o->force;
     if (f1 >= f0 && f1 >= f2) {
-      r->f_max = fmax(r->f_max, parabola_vertex(f0, f1, f2));
+      r->f_max = gd_fmax(r->f_max, parabola_vertex(f0, f1, f2));
     } else if (f1 <= f0 && f1 <= f2) {
-      r->f_min = fmin(r->f_min, parabola_vertex(f0, f1, f2));
+      r->f_min = gd_fmin(r->f_min, parabola_vertex(f0, f1, f2));
     }
     const double d0 = r->prev_dte[0], d1 = r->prev_dte[1], d2 = o->dte;
     if (d1 >= d0 && d1 >= d2) {
-      r->dte_max = fmax(r->dte_max, parabola_vertex(d0, d1, d2));
+      r->dte_max = gd_fmax(r->dte_max, parabola_vertex(d0, d1, d2));
     } else if (d1 <= d0 && d1 <= d2) {
-      r->dte_min = fmin(r->dte_min, parabola_vertex(d0, d1, d2));
+      r->dte_min = gd_fmin(r->dte_min, parabola_vertex(d0, d1, d2));
     }
   }
   if (r->n_prev == 2) {
@@ -141,33 +140,18 @@ static void refine_extrema(gd_recorder *r, const gd_model_obs *o) {
 /* Extrema of force and DTE over every observed state: uniform samples, step ends and
  * segment starts (the kinks, where sharp extrema sit that no parabola resolves). */
 static void record_extremum(gd_recorder *r, const gd_model_obs *o) {
-  r->f_max = fmax(r->f_max, o->force);
-  r->f_min = fmin(r->f_min, o->force);
-  r->dte_max = fmax(r->dte_max, o->dte);
-  r->dte_min = fmin(r->dte_min, o->dte);
+  r->f_max = gd_fmax(r->f_max, o->force);
+  r->f_min = gd_fmin(r->f_min, o->force);
+  r->dte_max = gd_fmax(r->dte_max, o->dte);
+  r->dte_min = gd_fmin(r->dte_min, o->dte);
   if (r->root != NULL && o->force > 0.0) {
     /* root stress of the working flank at the same states as the force extrema (the
      * tracker resolves an instant exactly at a pair entry / exit to the side of the jump
      * that the force belongs to) */
     double s1, s2;
     gd_root_track_observe(r->root, o, &s1, &s2);
-    r->root_max[0] = fmax(r->root_max[0], s1);
-    r->root_max[1] = fmax(r->root_max[1], s2);
-  }
-}
-
-/* True if x lies clearly outside the region of the contact state (a missed switch). */
-static int contact_inconsistent(const gd_recorder *r, const gd_model_obs *o) {
-  const double x = o->deflection;
-  const double tol = r->x_tol_step;
-  switch (o->contact) {
-  case GD_CONTACT_FLANK:
-    return x < -tol;
-  case GD_CONTACT_LOSS:
-    return x > tol || x < -r->backlash - tol;
-  case GD_CONTACT_BACK:
-  default:
-    return x > -r->backlash + tol;
+    r->root_max[0] = gd_fmax(r->root_max[0], s1);
+    r->root_max[1] = gd_fmax(r->root_max[1], s2);
   }
 }
 
@@ -175,29 +159,28 @@ static int steady_observer(const gd_ode *ode, double t_old, double t_new, void *
   gd_recorder *r = ctx;
   double y[GD_MODEL_DIM];
   gd_model_obs o;
-  /* step end (the current state, see gd_ode_observer): the guard against missed switches,
-   * and extrema between samples */
+  /* step end (the current state, see gd_ode_observer): the guard against missed switches
+   * at every step (only the deflection: cheap, most steps are settling), then in the
+   * record window the extrema between samples */
   const double *ys = gd_ode_state(ode);
-  gd_model_observe(r->m, t_new, ys, &o);
   /* the tolerance also grows with the motion over the step, so that a step cut at an event
    * (x just past the root) of a very fast, e.g. diverging, response is not taken for a
    * missed switch */
-  const double tol = r->x_tol + GD_CONTACT_CONSISTENCY_REL * fabs(o.deflection_rate) * (t_new - t_old);
-  r->x_tol_step = tol;
-  /* per-pair model: every pair's mode against its own deflection */
-  if (r->per_pair ? gd_model_contact_mismatch(r->m, t_new, ys, tol)
-                  : contact_inconsistent(r, &o)) {
+  double x;
+  if (gd_model_contact_mismatch(r->m, t_new, ys, r->x_tol,
+                                GD_CONTACT_CONSISTENCY_REL * (t_new - t_old), &x)) {
     r->inconsistent = 1;
     r->bad_t = t_new;
-    r->bad_x = o.deflection;
+    r->bad_x = x;
     return 1;
   }
   if (t_new < r->t_record) {
     return 0;
   }
+  gd_model_observe(r->m, t_new, ys, &o);
   if (t_new > r->t_record) {
     record_extremum(r, &o);
-    const double a = fmax(t_old, r->t_record), b = fmin(t_new, r->t_end);
+    const double a = gd_fmax(t_old, r->t_record), b = gd_fmin(t_new, r->t_end);
     if (b > a) {
       if (o.contact == GD_CONTACT_LOSS) {
         r->t_loss += b - a;
@@ -239,7 +222,7 @@ static double next_break_phase(const double *bp, size_t nbp, double phase) {
   const double base = floor(phase);
   const double frac = phase - base;
   /* Relative guard so that a stop placed exactly on a breakpoint is not found again. */
-  const double guard = 8.0 * DBL_EPSILON * fmax(1.0, fabs(phase));
+  const double guard = 8.0 * DBL_EPSILON * gd_fmax(1.0, fabs(phase));
   for (size_t i = 0; i < nbp; ++i) {
     if (bp[i] > frac + guard) {
       return base + bp[i];
@@ -279,7 +262,6 @@ gd_status gd_steady_run(gd_model *m, gd_ode *ode, const gd_steady_params *sp,
 
   gd_recorder r = {0};
   r.m = m;
-  r.per_pair = gd_model_contact_model(m) == GD_CONTACT_MODEL_PER_PAIR;
   r.x_tol = GD_CONTACT_CONSISTENCY_REL * gd_model_static_force(m) / gd_model_mean_stiffness(m);
   r.backlash = gd_pair_get_params(gd_model_pair(m))->backlash;
   r.t_record = (double)sp->settle_cycles * period;

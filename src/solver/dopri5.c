@@ -53,12 +53,31 @@
 #define D6 (-1453857185.0 / 822651844.0)
 #define D7 (69997945.0 / 29380423.0)
 
-enum { DOPRI5_STAGES = 7, DOPRI5_NEW_EVALS = 6, DOPRI5_DENSE = 5 };
+/* Step-size control: DOPRI5's defaults (control.c has the law). */
+/** PI exponent of the previous error (DOPRI5 BETA = 0.04). */
+#define DOPRI5_BETA 0.04
+/** Weight of beta in alpha = 1/(q+1) − 0.75·beta (DOPRI5 EXPO1 = 0.2 − BETA·0.75). */
+#define DOPRI5_BETA_WEIGHT 0.75
+/** Safety factor on the optimal step (DOPRI5 SAFE = 0.9). */
+#define DOPRI5_SAFETY 0.9
+/** Smallest step ratio (DOPRI5 FAC1 = 0.2). */
+#define DOPRI5_FACMIN 0.2
+/** Largest step ratio (DOPRI5 FAC2 = 10). */
+#define DOPRI5_FACMAX 10.0
 
-static int dopri5_step(const gd_ode_system *sys, double t, double h, const double *y,
-                       double *const *k, double *ynew, double *ytmp, double rtol,
-                       double atol, double *err, unsigned long *nfev) {
-  const size_t n = sys->dim;
+enum { DOPRI5_STAGES = 7, DOPRI5_NEW_EVALS = 6, DOPRI5_DENSE = 5 };
+/** System size with its own unrolled copy of the step (the 4-state lumped gear model,
+ *  y = [φ1, φ2, ω1, ω2], is most of the work of a sweep); other sizes use the loop. */
+#define GD_DOPRI5_FIXED_DIM ((size_t)4)
+
+/* The step for dimension n. Always inlined: dopri5_step calls it once with a literal
+ * GD_DOPRI5_FIXED_DIM (the lumped gear model's 4 states), so that the compiler unrolls the
+ * stage loops for that size, and once with the run-time dim. The arithmetic is the same
+ * element by element in both (no reassociation), so results are bit-identical. */
+static inline __attribute__((always_inline)) int
+dopri5_step_n(const gd_ode_system *sys, size_t n, double t, double h, const double *y,
+              double *const *k, double *ynew, double *ytmp, double rtol, double atol,
+              double *err, unsigned long *nfev) {
   void *ctx = sys->ctx;
   /* The vectors are distinct workspace blocks: restrict lets the compiler keep the stage
    * loops in registers / vectorise them. */
@@ -131,8 +150,20 @@ static int dopri5_step(const gd_ode_system *sys, double t, double h, const doubl
   return 0;
 }
 
-static void dopri5_dense_prepare(size_t n, double h, const double *y, const double *ynew,
-                                 double *const *k, double *cont) {
+static int
+dopri5_step(const gd_ode_system *sys, double t, double h, const double *y,
+                       double *const *k, double *ynew, double *ytmp, double rtol,
+                       double atol, double *err, unsigned long *nfev) {
+  if (sys->dim == GD_DOPRI5_FIXED_DIM) {
+    return dopri5_step_n(sys, GD_DOPRI5_FIXED_DIM, t, h, y, k, ynew, ytmp, rtol, atol, err,
+                         nfev);
+  }
+  return dopri5_step_n(sys, sys->dim, t, h, y, k, ynew, ytmp, rtol, atol, err, nfev);
+}
+
+static inline __attribute__((always_inline)) void
+dopri5_dense_prepare_n(size_t n, double h, const double *y, const double *ynew,
+                       double *const *k, double *cont) {
   const double *k1 = k[0], *k3 = k[2], *k4 = k[3], *k5 = k[4], *k6 = k[5], *k7 = k[6];
   double *r1 = cont, *r2 = cont + n, *r3 = cont + 2 * n, *r4 = cont + 3 * n,
          *r5 = cont + 4 * n;
@@ -145,6 +176,22 @@ static void dopri5_dense_prepare(size_t n, double h, const double *y, const doub
     r4[i] = ydiff - h * k7[i] - bspl;
     r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
   }
+}
+
+/* Shampine's interpolant needs no further rhs evaluations (dense_stages = 0). */
+static int dopri5_dense_prepare(const gd_ode_system *sys, double t, double h, const double *y,
+                                const double *ynew, double *const *k, double *ytmp,
+                                double *cont, unsigned long *nfev) {
+  (void)t;
+  (void)ytmp;
+  (void)nfev;
+  const size_t n = sys->dim;
+  if (n == GD_DOPRI5_FIXED_DIM) {
+    dopri5_dense_prepare_n(GD_DOPRI5_FIXED_DIM, h, y, ynew, k, cont);
+  } else {
+    dopri5_dense_prepare_n(n, h, y, ynew, k, cont);
+  }
+  return 0;
 }
 
 static void dopri5_dense_eval(size_t n, const double *cont, double theta, double *yout) {
@@ -161,7 +208,13 @@ const gd_ode_stepper_type gd_ode_stepper_dopri5 = {
     .order = 5,
     .error_order = 4,
     .stages = DOPRI5_STAGES,
+    .dense_stages = 0,
     .n_dense = DOPRI5_DENSE,
+    .control = {.beta = DOPRI5_BETA,
+                .beta_weight = DOPRI5_BETA_WEIGHT,
+                .safety = DOPRI5_SAFETY,
+                .facmin = DOPRI5_FACMIN,
+                .facmax = DOPRI5_FACMAX},
     .step = dopri5_step,
     .dense_prepare = dopri5_dense_prepare,
     .dense_eval = dopri5_dense_eval,

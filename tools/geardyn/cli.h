@@ -127,6 +127,13 @@ int cli_plots_enabled(int quiet);
 /** Seconds from a monotonic clock (for run times and ETA). */
 double cli_now(void);
 
+/* ---- plot warm-up (warm_up.c) ---------------------------------------------------------- */
+/** Runs fn(arg) on a thread of its own while the calling thread does the one-time plot
+ *  set-up (gd_plot_warm_up), and returns when both are done; fn(arg) runs here directly if
+ *  no thread can be created. For a single-threaded computation followed by plots drawn on
+ *  the calling thread. */
+void cli_run_warming_plots(void (*fn)(void *), void *arg);
+
 /* ---- progress (progress.c) ------------------------------------------------------------- */
 #define CLI_PROGRESS_MAX_SLOTS 8
 
