@@ -154,6 +154,13 @@ gd_status gd_friction_set_speed(gd_friction *f, double pinion_speed, double max_
   if (!f->type->tabulate) {
     return GD_OK;
   }
+  if (f->type->speed_power_law && f->tab_ref_speed > 0.0 && f->tab_load == max_pair_load) {
+    /* µ ∝ Ω^e at every node: the table of the first speed, scaled (a sweep changes only the
+     * speed; building the table costs ~17 000 evaluations of the law) */
+    f->tab_scale = pow(pinion_speed / f->tab_ref_speed, f->type->speed_exponent);
+    f->tab_speed = pinion_speed;
+    return GD_OK;
+  }
   const gd_contact_path *path = &f->path;
   f->tab_ds[0] = (path->s_pitch - path->s_start) / (double)GD_FRICTION_TAB_S;
   f->tab_ds[1] = (path->s_end - path->s_pitch) / (double)GD_FRICTION_TAB_S;
@@ -175,6 +182,9 @@ gd_status gd_friction_set_speed(gd_friction *f, double pinion_speed, double max_
     }
   }
   f->tab_speed = pinion_speed;
+  f->tab_ref_speed = pinion_speed;
+  f->tab_load = max_pair_load;
+  f->tab_scale = 1.0;
   return GD_OK;
 }
 
@@ -207,8 +217,8 @@ static inline double table_mu(const gd_friction *f, double s, double q) {
   }
   const double v = y - (double)k;
   const double *r0 = f->tab[i], *r1 = f->tab[i + 1];
-  return (1.0 - u) * ((1.0 - v) * r0[k] + v * r0[k + 1]) +
-         u * ((1.0 - v) * r1[k] + v * r1[k + 1]);
+  return f->tab_scale * ((1.0 - u) * ((1.0 - v) * r0[k] + v * r0[k + 1]) +
+                         u * ((1.0 - v) * r1[k] + v * r1[k + 1]));
 }
 
 /* µ for a contact: bilinear in the table when it serves (same speed, pressure in range),

@@ -23,6 +23,10 @@ struct gd_friction_type {
   /** 1 if µ depends on the contact (SR, Ve, R, Ph); 0 lets the sum over the pairs skip
    *  those (divisions, a square root) and compute only the sliding velocity. */
   int uses_contact;
+  /** 1 if, at a fixed contact position and load, µ is proportional to Ω^speed_exponent
+   *  (Ω the pinion speed): the table is then built once per load and scaled per speed. */
+  int speed_power_law;
+  double speed_exponent;
   /** Fills the law constants (parameters already validated by gd_friction_create). */
   void (*prepare)(const gd_friction_params *p, gd_friction_law *law);
   /** µ for one contact; pure. */
@@ -67,6 +71,9 @@ struct gd_friction {
   size_t n_breakpoints;
   /* µ table at tab_speed (valid if tab_speed > 0) */
   double tab_speed;     /**< rad/s */
+  double tab_ref_speed; /**< rad/s: speed the values were computed at (0: none yet) */
+  double tab_load;      /**< N: max_pair_load the table was built for */
+  double tab_scale;     /**< µ(tab_speed) / µ(tab_ref_speed) for a power law, else 1 */
   double tab_q_max;     /**< √N: √ of the largest pair load in the table */
   double tab_ds[2];     /**< node spacing before / after the pitch point, m */
   double tab_inv_ds[2]; /**< 1 / tab_ds, 1/m */

@@ -74,5 +74,9 @@ static double xk_coefficient(const gd_friction_law *law, const gd_contact_kin *c
 const gd_friction_type gd_friction_type_xu_kahraman = {.name = "xu_kahraman",
                                                        .tabulate = 1,
                                                        .uses_contact = 1,
+                                                       /* V_e enters only as V_e^b6 and
+                                                        * V_e ∝ Ω at a fixed position */
+                                                       .speed_power_law = 1,
+                                                       .speed_exponent = GD_XK_B6,
                                                        .prepare = xk_prepare,
                                                        .coefficient = xk_coefficient};

@@ -287,8 +287,43 @@ static void test_table_matches_law(void **state) {
   gd_test_case_free(&tc);
 }
 
+/* A table built at one speed and rescaled to another (Xu–Kahraman: µ ∝ V_e^b6, V_e ∝ Ω at a
+ * fixed position and load, so the node values scale by (Ω2/Ω1)^b6) against a table built
+ * at the second speed: the same moments to rounding (1e-12 relative to the largest). */
+static void test_table_rescaled_speed(void **state) {
+  (void)state;
+  gd_test_case tc;
+  gd_test_paper_case(&tc, GD_TEST_RAMP, NULL);
+  gd_error err;
+  gd_friction_params fp = {
+      .model = "xu_kahraman", .coefficient = 0.0, .oil_viscosity = 10e-3, .roughness = 0.5e-6};
+  gd_friction *fresh = NULL, *scaled = NULL;
+  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &fresh, &err), GD_OK);
+  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &scaled, &err), GD_OK);
+  const double w1 = 800.0 * GD_TEST_RPM, w2 = 7300.0 * GD_TEST_RPM, force = 6000.0;
+  assert_int_equal(gd_friction_set_speed(scaled, w1, 8000.0), GD_OK);
+  assert_int_equal(gd_friction_set_speed(scaled, w2, 8000.0), GD_OK);
+  assert_int_equal(gd_friction_set_speed(fresh, w2, 8000.0), GD_OK);
+  double max_m = 0.0, max_d = 0.0;
+  for (int i = 0; i < 499; ++i) {
+    const double p = ((double)i + 0.5) / 499.0;
+    gd_friction_eval_result a, b;
+    gd_friction_eval(fresh, p, w2, force, &a);
+    gd_friction_eval(scaled, p, w2, force, &b);
+    max_m = fmax(max_m, fabs(a.moment1));
+    max_d = fmax(max_d, fmax(fabs(a.moment1 - b.moment1), fabs(a.moment2 - b.moment2)));
+  }
+  print_message("rescaled table: max |dM| %.3g of %.4g N m\n", max_d, max_m);
+  assert_true(max_m > 0.0);
+  assert_true(max_d <= 1e-12 * max_m);
+  gd_friction_destroy(&fresh);
+  gd_friction_destroy(&scaled);
+  gd_test_case_free(&tc);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_table_rescaled_speed),
       cmocka_unit_test(test_xu_kahraman_points), cmocka_unit_test(test_law_table),
       cmocka_unit_test(test_kinematics_table1),  cmocka_unit_test(test_moments_sign_change),
       cmocka_unit_test(test_ramp_shares),        cmocka_unit_test(test_table_matches_law),
