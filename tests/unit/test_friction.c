@@ -239,6 +239,30 @@ static void test_ramp_shares(void **state) {
   gd_test_case_free(&tc);
 }
 
+/* Two Xu–Kahraman friction objects on the paper pair (10 mPa s, 0.5 µm) for comparing one
+ * against the other; released by xk_pair_free. */
+typedef struct {
+  gd_test_case tc;
+  gd_friction *a, *b;
+} xk_pair;
+
+static void xk_pair_make(xk_pair *x) {
+  gd_test_paper_case(&x->tc, GD_TEST_RAMP, NULL);
+  gd_error err;
+  gd_friction_params fp = {
+      .model = "xu_kahraman", .coefficient = 0.0, .oil_viscosity = 10e-3, .roughness = 0.5e-6};
+  x->a = NULL;
+  x->b = NULL;
+  assert_int_equal(gd_friction_create(x->tc.pair, x->tc.stiffness, &fp, &x->a, &err), GD_OK);
+  assert_int_equal(gd_friction_create(x->tc.pair, x->tc.stiffness, &fp, &x->b, &err), GD_OK);
+}
+
+static void xk_pair_free(xk_pair *x) {
+  gd_friction_destroy(&x->a);
+  gd_friction_destroy(&x->b);
+  gd_test_case_free(&x->tc);
+}
+
 /* The µ table of gd_friction_set_speed against the law itself: the friction moments and
  * power over one mesh cycle at 2000 rpm, 6000 N (inside the table's load range of
  * 8000 N per pair), interpolated vs exact. Tolerance 1e-3 relative to the largest moment
@@ -246,14 +270,9 @@ static void test_ramp_shares(void **state) {
  * law is used exactly (identical results). */
 static void test_table_matches_law(void **state) {
   (void)state;
-  gd_test_case tc;
-  gd_test_paper_case(&tc, GD_TEST_RAMP, NULL);
-  gd_error err;
-  gd_friction_params fp = {
-      .model = "xu_kahraman", .coefficient = 0.0, .oil_viscosity = 10e-3, .roughness = 0.5e-6};
-  gd_friction *exact = NULL, *tab = NULL;
-  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &exact, &err), GD_OK);
-  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &tab, &err), GD_OK);
+  xk_pair x;
+  xk_pair_make(&x);
+  gd_friction *exact = x.a, *tab = x.b;
   const double w1 = 2000.0 * GD_TEST_RPM, force = 6000.0;
   assert_int_equal(gd_friction_set_speed(tab, w1, 8000.0), GD_OK);
   assert_int_equal(gd_friction_set_speed(tab, -1.0, 8000.0), GD_EINVAL);
@@ -282,9 +301,7 @@ static void test_table_matches_law(void **state) {
   gd_friction_eval(exact, 0.9, 0.5 * w1, force, &a);
   gd_friction_eval(tab, 0.9, 0.5 * w1, force, &b);
   assert_true(a.moment1 == b.moment1);
-  gd_friction_destroy(&exact);
-  gd_friction_destroy(&tab);
-  gd_test_case_free(&tc);
+  xk_pair_free(&x);
 }
 
 /* A table built at one speed and rescaled to another (Xu–Kahraman: µ ∝ V_e^b6, V_e ∝ Ω at a
@@ -292,14 +309,9 @@ static void test_table_matches_law(void **state) {
  * at the second speed: the same moments to rounding (1e-12 relative to the largest). */
 static void test_table_rescaled_speed(void **state) {
   (void)state;
-  gd_test_case tc;
-  gd_test_paper_case(&tc, GD_TEST_RAMP, NULL);
-  gd_error err;
-  gd_friction_params fp = {
-      .model = "xu_kahraman", .coefficient = 0.0, .oil_viscosity = 10e-3, .roughness = 0.5e-6};
-  gd_friction *fresh = NULL, *scaled = NULL;
-  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &fresh, &err), GD_OK);
-  assert_int_equal(gd_friction_create(tc.pair, tc.stiffness, &fp, &scaled, &err), GD_OK);
+  xk_pair x;
+  xk_pair_make(&x);
+  gd_friction *fresh = x.a, *scaled = x.b;
   const double w1 = 800.0 * GD_TEST_RPM, w2 = 7300.0 * GD_TEST_RPM, force = 6000.0;
   assert_int_equal(gd_friction_set_speed(scaled, w1, 8000.0), GD_OK);
   assert_int_equal(gd_friction_set_speed(scaled, w2, 8000.0), GD_OK);
@@ -316,9 +328,7 @@ static void test_table_rescaled_speed(void **state) {
   print_message("rescaled table: max |dM| %.3g of %.4g N m\n", max_d, max_m);
   assert_true(max_m > 0.0);
   assert_true(max_d <= 1e-12 * max_m);
-  gd_friction_destroy(&fresh);
-  gd_friction_destroy(&scaled);
-  gd_test_case_free(&tc);
+  xk_pair_free(&x);
 }
 
 int main(void) {
