@@ -57,6 +57,14 @@ static inline gd_pair_params gd_test_hcr_pair(void) {
   return p;
 }
 
+/* A pair from its parameters (must succeed); caller destroys it. */
+static inline gd_pair *gd_test_pair_new(gd_pair_params pp) {
+  gd_pair *pair = NULL;
+  gd_error err = {0};
+  assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
+  return pair;
+}
+
 static inline gd_model_params gd_test_model_params(void) {
   gd_model_params mp;
   mp.torque = 500.0;

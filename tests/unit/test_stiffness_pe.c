@@ -104,10 +104,8 @@ static void test_model_matches_load_sharing(void **state) {
 
 static void test_model_errors(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_pair *pair = NULL;
+  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
   gd_error err = {0};
-  assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
   gd_stiffness_params sp = {.model = "potential_energy"}; /* torque 0 */
   gd_stiffness *s = NULL;
   assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_EINPUT);
@@ -120,10 +118,8 @@ static void test_model_errors(void **state) {
 
 static void test_kz_tables(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_pair *pair = NULL;
+  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
   gd_error err = {0};
-  assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
   const double torques[] = {100.0, 500.0, 1000.0, 2000.0};
   gd_kz_tables *t = NULL;
   assert_int_equal(gd_kz_tables_create(pair, torques, 4, 128, &t, &err), GD_OK);

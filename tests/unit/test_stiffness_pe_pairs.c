@@ -87,10 +87,8 @@ static void test_sum_and_shares(void **state) {
 
 static void test_per_pair_model(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_pair *pair = NULL;
+  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
   gd_error err = {0};
-  assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
   gd_stiffness_params sp = {.model = "potential_energy", .torque = 500.0};
   gd_stiffness *s = NULL;
   assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_OK);

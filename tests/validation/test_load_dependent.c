@@ -61,10 +61,8 @@ static gd_stiffness *make(const gd_pair *pair, const gd_stiffness_params *sp) {
 
 static void test_force_law(void **state) {
   (void)state;
-  gd_pair_params pp = gd_test_paper_pair();
-  gd_pair *pair = NULL;
+  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
   gd_error err = {0};
-  assert_int_equal(gd_pair_create(&pp, &pair, &err), GD_OK);
   const double rb1 = gd_pair_get_geom(pair)->gear[GD_PINION].base_radius;
   gd_stiffness_params sp = ld_params(500.0);
   gd_stiffness *s = make(pair, &sp);
