@@ -5,6 +5,8 @@
 
 #include "geardyn/gd_dynamics.h"
 
+#include <math.h>
+
 /* sin/cos of the TE phase: an exact libm value at a base time, reused by a short Taylor
  * step for nearby times (the stages of one or two steps), see model.c. */
 typedef struct {
@@ -82,12 +84,114 @@ struct gd_model {
   gd_pairs *pairs;               /* owned; NULL for the lumped model */
 };
 
-/* Phase, harmonic TE and common deflection x = rb1 φ1 + rb2 φ2 + e(t) at (t, y) (model.c,
- * shared with the per-pair form). */
-void gd_model_common_kin(const gd_model *m, double t, const double *y, double *phase,
-                         double *te, double *x, double *xdot);
-/* Clamps a phase into the current window (model.c's rule). */
-double gd_model_window_phase(const gd_model *m, double phase);
+#ifndef GD_TWO_PI
+#define GD_TWO_PI 6.283185307179586476925286766559
+#endif
+
+/* Largest TE angle step (rad) served from the cached base by Taylor series: the neglected
+ * terms are below d^11/11! = 6.7e-19 (sin) and d^10/10! = 2.8e-17 (cos) for d = 0.1, i.e.
+ * at the rounding level of the libm values. A step of the sweeps is ~0.05 rad of the
+ * mesh cycle, so the base is refreshed about every other step. */
+#define GD_TE_TAYLOR_MAX_RAD 0.1
+/* Taylor coefficients of sin d (−1/3!, 1/5!, −1/7!, 1/9!) and cos d (−1/2!, 1/4!, −1/6!,
+ * 1/8!); with |d| <= 0.1 the first omitted terms (d^11/11!, d^10/10!) are below 3e-17. */
+#define GD_S3 (-1.0 / 6.0)
+#define GD_S5 (1.0 / 120.0)
+#define GD_S7 (-1.0 / 5040.0)
+#define GD_S9 (1.0 / 362880.0)
+#define GD_C2 (-0.5)
+#define GD_C4 (1.0 / 24.0)
+#define GD_C6 (-1.0 / 720.0)
+#define GD_C8 (1.0 / 40320.0)
+
+/* Kinematics shared by rhs, events and observe: phase, TE and deflection at (t, y). */
+typedef struct {
+  double phase, te, te_rate, x, xdot, k, c;
+  double pk; /* phase at which k (and friction) are evaluated: phase kept inside the window */
+} gd_kin;
+
+/* sin and cos of the TE argument 2 pi p(t) + psi. The rhs asks for them at every stage
+ * (about 9 times per step, partly at equal times), so the value at a base time comes from
+ * libm and nearby times use sin/cos(a + d) = (s cos d + c sin d, c cos d − s sin d) with
+ * short Taylor series of the small angle step d. The base is exact, so no error accumulates;
+ * the cache only changes rounding (results stay deterministic). libm stays the cross-check
+ * (tests/unit/test_model.c). */
+static inline __attribute__((always_inline)) void te_sincos(const gd_model *m, double t,
+                                                            double phase, double *sn,
+                                                            double *cs) {
+  gd_te_cache *c = m->te;
+  /* an invalid cache has t = t_last = NaN: both tests below fail */
+  if (t == c->t_last) {
+    *sn = c->s_last;
+    *cs = c->c_last;
+    return;
+  }
+  const double d = m->mesh_omega * (t - c->t);
+  if (fabs(d) <= GD_TE_TAYLOR_MAX_RAD) {
+    const double d2 = d * d;
+    /* Taylor series to d^9 and d^8 in Horner form with the coefficients 1/n! folded */
+    const double sd =
+        d + d * d2 * (GD_S3 + d2 * (GD_S5 + d2 * (GD_S7 + d2 * GD_S9)));
+    const double cd = 1.0 + d2 * (GD_C2 + d2 * (GD_C4 + d2 * (GD_C6 + d2 * GD_C8)));
+    *sn = c->s * cd + c->c * sd;
+    *cs = c->c * cd - c->s * sd;
+    c->t_last = t;
+    c->s_last = *sn;
+    c->c_last = *cs;
+    return;
+  }
+  /* Reduce to one cycle before the trigonometry: cheaper range reduction in libm for the
+   * large unwrapped phases of long runs, and no loss of digits in 2 pi p. */
+  const double arg = GD_TWO_PI * (phase - floor(phase)) + m->params.te_phase;
+  c->s = sin(arg);
+  c->c = cos(arg);
+  c->t = t;
+  c->t_last = t;
+  c->s_last = c->s;
+  c->c_last = c->c;
+  *sn = c->s;
+  *cs = c->c;
+}
+
+static inline void model_kinematics(const gd_model *m, double t, const double *y, gd_kin *q) {
+  q->phase = m->phase0 + m->mesh_freq * t;
+  q->pk = q->phase; /* replaced by the windowed phase in model_mesh_coeffs */
+  if (m->params.te_amplitude > 0.0) {
+    double sn, cs;
+    te_sincos(m, t, q->phase, &sn, &cs);
+    q->te = m->params.te_amplitude * sn;
+    q->te_rate = m->te_rate_amp * cs;
+  } else {
+    q->te = 0.0;
+    q->te_rate = 0.0;
+  }
+  q->x = m->rb1 * y[0] + m->rb2 * y[1] + q->te;
+  q->xdot = m->rb1 * y[2] + m->rb2 * y[3] + q->te_rate;
+}
+
+/* The phase at which k is evaluated: kept inside the window (the current segment between
+ * breakpoints), GD_PHASE_WINDOW_GUARD inside each end, so that every stage sees the
+ * segment's side of a jump. */
+static inline double model_window_phase(const gd_model *m, double phase) {
+  return phase < m->win_clo ? m->win_clo : (phase > m->win_chi ? m->win_chi : phase);
+}
+
+/* Phase, harmonic TE and common deflection x = rb1 φ1 + rb2 φ2 + e(t) at (t, y), shared
+ * with the per-pair form (inline: it runs in every right-hand side). */
+static inline void gd_model_common_kin(const gd_model *m, double t, const double *y,
+                                       double *phase, double *te, double *x, double *xdot) {
+  gd_kin q;
+  model_kinematics(m, t, y, &q);
+  *phase = q.phase;
+  *te = q.te;
+  *x = q.x;
+  *xdot = q.xdot;
+}
+
+/* Clamps a phase into the current window (model_window_phase). */
+static inline double gd_model_window_phase(const gd_model *m, double phase) {
+  return model_window_phase(m, phase);
+}
 
 /* Per-pair form (model_pairs.c). */
 gd_status gd_pairs_create(gd_model *m, gd_error *err);
