@@ -65,7 +65,6 @@ gd_steady_params gd_steady_params_default(void) {
 typedef struct {
   const gd_model *m;
   double x_tol;            /* m, see GD_CONTACT_CONSISTENCY_REL */
-  double backlash;         /* m */
   int inconsistent;        /* a step ended on the wrong side for the contact state */
   unsigned long segment;   /* index of the current integration segment */
   int n_prev;              /* uniform samples kept for the parabolic refinement (0…2) */
@@ -263,7 +262,6 @@ gd_status gd_steady_run(gd_model *m, gd_ode *ode, const gd_steady_params *sp,
   gd_recorder r = {0};
   r.m = m;
   r.x_tol = GD_CONTACT_CONSISTENCY_REL * gd_model_static_force(m) / gd_model_mean_stiffness(m);
-  r.backlash = gd_pair_get_params(gd_model_pair(m))->backlash;
   r.t_record = (double)sp->settle_cycles * period;
   r.t_end = (p_end - p_start) * period;
   r.dt_sample = period / (double)sp->samples_per_cycle;

@@ -8,14 +8,12 @@
 
 #include "stiffness/stiffness_impl.h" /* gd_stiffness_load_force */
 
-
 enum { GD_EVENT_FLANK = 0, GD_EVENT_BACK = 1 };
 
 /* Guard inside a phase window, in mesh cycles: larger than the roundoff of unwrapped phases
  * up to ~1e6 cycles (ulp ~ 1e-10), small enough that a kink (table model) moves by a
  * negligible 1e-9 of a cycle. */
 #define GD_PHASE_WINDOW_GUARD 1e-9
-
 
 /* Quasi-static load balance with friction (model_balance_load): midpoint samples over one
  * mesh cycle and fixed-point sweeps of F = (T1 − M_f1(F)) / r_b1 per sample. The map
@@ -161,8 +159,7 @@ gd_status gd_model_create(const gd_pair *pair, const gd_stiffness *stiffness,
     free(m);
     return gd_error_set(err, GD_ENOMEM, "gd_model_create: out of memory");
   }
-  m->te->t = NAN; /* invalid until used */
-  m->te->t_last = NAN;
+  te_cache_invalidate(m->te);
   m->params.pitch_error[0] = NULL; /* owned copies are made by the per-pair form */
   m->params.pitch_error[1] = NULL;
   m->params.n_pitch_error[0] = 0;
@@ -219,8 +216,7 @@ gd_status gd_model_set_operating_point(gd_model *m, double pinion_speed, double 
   /* products of the rhs formed once, in the order the expressions had (bit-identical) */
   m->mesh_omega = GD_TWO_PI * m->mesh_freq;
   m->te_rate_amp = m->params.te_amplitude * GD_TWO_PI * m->mesh_freq;
-  m->te->t = NAN; /* invalid: no Taylor step from it, no time equals it */
-  m->te->t_last = NAN;
+  te_cache_invalidate(m->te);
   if (m->friction != NULL) {
     gd_friction_set_speed(m->friction, pinion_speed,
                           GD_FRICTION_TABLE_LOAD_FACTOR * gd_model_static_force(m));
@@ -236,7 +232,6 @@ static inline void model_mesh_coeffs(const gd_model *m, gd_kin *q) {
                        : gd_stiffness_eval(m->stiffness, p);
   q->c = m->c_per_k * q->k + m->c_fixed; /* exact: one of the two terms is 0 */
 }
-
 
 /* Load-dependent mesh force: the elastic part from the static force-deflection relation
  * F(p, x) of the stiffness model (explicit in x), damping c(p) x' as in eq. 3 with c from

@@ -110,6 +110,13 @@ typedef struct {
   double pk; /* phase at which k (and friction) are evaluated: phase kept inside the window */
 } gd_kin;
 
+/* Marks the TE cache invalid: t = t_last = NaN, so that no Taylor step starts from it and no
+ * time equals it. */
+static inline void te_cache_invalidate(gd_te_cache *c) {
+  c->t = NAN;
+  c->t_last = NAN;
+}
+
 /* sin and cos of the TE argument 2 pi p(t) + psi. The rhs asks for them at every stage
  * (about 9 times per step, partly at equal times), so the value at a base time comes from
  * libm and nearby times use sin/cos(a + d) = (s cos d + c sin d, c cos d − s sin d) with

@@ -260,16 +260,21 @@ void gd_ode_dense(const gd_ode *ode, double t, double *y) {
   ode->type->dense_eval(ode->dim, ode->cont, (t - ode->dense_t0) / ode->dense_h, y);
 }
 
+/* GD_ERHS for a rhs failure (value rc) while forming the dense output of the last step. */
+static gd_status dense_rhs_error(const gd_ode *ode, int rc, gd_error *err) {
+  return gd_error_set(err, GD_ERHS,
+                      "right-hand side returned %d in the dense output of the step from "
+                      "t = %.9g s, h = %.3g s",
+                      rc, ode->dense_t0, ode->dense_h);
+}
+
 gd_status gd_ode_dense_prepare_step(gd_ode *ode, gd_error *err) {
   if (!ode->dense_valid) {
     const int rc =
         ode->type->dense_prepare(&ode->sys, ode->dense_t0, ode->dense_h, ode->y, ode->ynew,
                                  ode->k, ode->ytmp, ode->cont, &ode->stats.rhs_evals);
     if (rc != 0) {
-      return gd_error_set(err, GD_ERHS,
-                          "right-hand side returned %d in the dense output of the step from "
-                          "t = %.9g s, h = %.3g s",
-                          rc, ode->dense_t0, ode->dense_h);
+      return dense_rhs_error(ode, rc, err);
     }
     ode->dense_valid = true;
   }
@@ -280,10 +285,7 @@ gd_status gd_ode_dense_prepare_step(gd_ode *ode, gd_error *err) {
 static gd_status dense_failure(gd_ode *ode, gd_error *err) {
   const int rc = ode->dense_rc;
   ode->dense_rc = 0;
-  return gd_error_set(err, GD_ERHS,
-                      "right-hand side returned %d in the dense output of the step from "
-                      "t = %.9g s, h = %.3g s",
-                      rc, ode->dense_t0, ode->dense_h);
+  return dense_rhs_error(ode, rc, err);
 }
 
 /* f(t, y) into k[0] (FSAL invalid after a reset or an event) and g at the start point. */
