@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/sort.h"
 #include "dynamics/friction_impl.h"
 #include "stiffness/stiffness_impl.h"
 
@@ -35,11 +36,6 @@ double gd_friction_type_coefficient(const gd_friction_type *t, const gd_friction
   gd_friction_law law = {0};
   t->prepare(p, &law);
   return t->coefficient(&law, c);
-}
-
-static int cmp_double(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
 }
 
 gd_status gd_friction_create(const gd_pair *pair, const gd_stiffness *stiffness,
@@ -94,13 +90,8 @@ gd_status gd_friction_create(const gd_pair *pair, const gd_stiffness *stiffness,
   f->max_pairs = (int)ceil(path.contact_ratio);
   /* Non-smooth phases: entry of a pair (0), exit of the oldest (frac ε), pitch point. */
   double bp[3] = {0.0, path.contact_ratio - floor(path.contact_ratio), path.pitch_phase};
-  qsort(bp, 3, sizeof bp[0], cmp_double);
-  size_t n = 0;
-  for (size_t i = 0; i < 3; ++i) {
-    if (n == 0 || bp[i] > f->breakpoints[n - 1]) {
-      f->breakpoints[n++] = bp[i];
-    }
-  }
+  const size_t n = gd_sort_unique(bp, 3);
+  memcpy(f->breakpoints, bp, n * sizeof bp[0]);
   f->n_breakpoints = n;
   *out = f;
   return GD_OK;

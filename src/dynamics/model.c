@@ -1,5 +1,6 @@
 /* The lumped nonlinear gear-pair model: paper eq. 1 with the force law of eq. 3.
  * Derivation and symbols: docs/theory.md. SPDX-License-Identifier: GPL-3.0-or-later */
+#include "core/sort.h"
 #include "dynamics/model_impl.h"
 
 #include <math.h>
@@ -27,11 +28,6 @@ enum { GD_EVENT_FLANK = 0, GD_EVENT_BACK = 1 };
  * above the table the law is evaluated exactly, so this sets only speed, not accuracy. */
 #define GD_FRICTION_TABLE_LOAD_FACTOR 8.0
 
-static int cmp_double(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
 /* Friction and the merged breakpoints; the model is otherwise complete. */
 static gd_status model_init_friction(gd_model *m, const gd_friction_params *fp,
                                      gd_error *err) {
@@ -56,13 +52,7 @@ static gd_status model_init_friction(gd_model *m, const gd_friction_params *fp,
   for (size_t i = 0; i < nf; ++i) {
     m->breakpoints[ns + i] = fb[i];
   }
-  qsort(m->breakpoints, ns + nf, sizeof *m->breakpoints, cmp_double);
-  size_t n = 0;
-  for (size_t i = 0; i < ns + nf; ++i) {
-    if (n == 0 || m->breakpoints[i] > m->breakpoints[n - 1]) {
-      m->breakpoints[n++] = m->breakpoints[i];
-    }
-  }
+  const size_t n = gd_sort_unique(m->breakpoints, ns + nf);
   m->n_breakpoints = n;
   m->rigid_inertia = 1.0 / (m->inv_j1 * m->rb1 * m->rb1) + 1.0 / (m->inv_j2 * m->rb2 * m->rb2);
   m->inv_rigid_inertia = 1.0 / m->rigid_inertia;

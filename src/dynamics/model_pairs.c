@@ -25,6 +25,7 @@
  * p + δ integer), which are breakpoints: gd_model_begin_segment renumbers them and takes
  * the modes from the state there.
  * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "core/sort.h"
 #include "dynamics/model_impl.h"
 
 #include <math.h>
@@ -34,11 +35,6 @@
 #include "stiffness/stiffness_impl.h"
 
 #define GD_PI 3.14159265358979323846264338327950
-
-static int cmp_double(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
 
 static double frac(double v) { return gd_phase_wrap(v); }
 
@@ -560,13 +556,7 @@ static gd_status pairs_breakpoints(gd_model *m, gd_error *err) {
   for (size_t i = 0; i < nf; ++i) {
     bp[2 * nw + i] = fb[i];
   }
-  qsort(bp, total, sizeof *bp, cmp_double);
-  size_t n = 0;
-  for (size_t i = 0; i < total; ++i) {
-    if (n == 0 || bp[i] > bp[n - 1]) {
-      bp[n++] = bp[i];
-    }
-  }
+  const size_t n = gd_sort_unique(bp, total);
   pp->breakpoints = bp;
   pp->n_breakpoints = n;
   return GD_OK;

@@ -9,7 +9,9 @@
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
+#include "core/sort.h"
 #include "stiffness/stiffness_impl.h"
 
 /** A contact ratio within this relative distance of an integer is treated as that integer
@@ -41,11 +43,6 @@ static double iso_pair_stiffness(const iso_state *w, double s) {
     return w->k_pair * (w->eps - s) / w->ramp;
   }
   return w->k_pair;
-}
-
-static int cmp_double(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
 }
 
 
@@ -111,13 +108,8 @@ static gd_status iso_create(gd_stiffness *s, const gd_pair *pair, const gd_stiff
      * frac(ε − w) and f. */
     w->k_pair = mean / (eps - ramp);
     double bp[4] = {0.0, ramp, eps - ramp - floor(eps - ramp), f};
-    qsort(bp, 4, sizeof bp[0], cmp_double);
-    size_t n = 0;
-    for (size_t i = 0; i < 4; ++i) {
-      if (n == 0 || bp[i] > w->breakpoints[n - 1]) {
-        w->breakpoints[n++] = bp[i];
-      }
-    }
+    const size_t n = gd_sort_unique(bp, 4);
+    memcpy(w->breakpoints, bp, n * sizeof bp[0]);
     s->n_breakpoints = n;
     /* range over the breakpoints: k is piecewise linear between them */
     s->k_min = INFINITY;

@@ -41,6 +41,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/sort.h"
 #include "geardyn/gd_tooth.h"
 #include "stiffness/stiffness_impl.h"
 
@@ -130,11 +131,6 @@ static void pe_free(void *state) {
   free(st->ld_tauc);
   free(st->lin);
   free(st);
-}
-
-static int cmp_double(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
 }
 
 /* Segment holding the wrapped phase p in [0, 1): a uniform bucket, then at most a few steps
@@ -235,8 +231,8 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
     ph[np++] = left[j];
     st->breakpoints[nb++] = jumps[j];
   }
-  qsort(ph, np, sizeof *ph, cmp_double);
-  qsort(st->breakpoints, nb, sizeof st->breakpoints[0], cmp_double);
+  gd_sort_doubles(ph, np);
+  gd_sort_doubles(st->breakpoints, nb);
   ph[np] = 1.0;
   st->n_node = np;
   st->n_node_d = (double)np;
