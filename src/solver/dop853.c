@@ -211,12 +211,6 @@ enum { DOP853_STAGES = 13, DOP853_DENSE_STAGES = 3, DOP853_DENSE = 8 };
 #define GD_DOP853_FIXED_DIM ((size_t)4)
 
 /* One counted rhs evaluation (a failed one counts too, as in dopri5.c). */
-static inline __attribute__((always_inline)) int eval(const gd_ode_system *sys, double t,
-                                                      const double *y, double *f,
-                                                      unsigned long *nfev) {
-  *nfev += 1;
-  return sys->rhs(t, y, f, sys->ctx);
-}
 
 /* The step for dimension n; always inlined, once with the literal GD_DOP853_FIXED_DIM and
  * once with the run-time dim (same arithmetic element by element, see dopri5.c). */
@@ -238,64 +232,64 @@ dop853_step_n(const gd_ode_system *sys, size_t n, double t, double h, const doub
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * A21 * k1[i];
   }
-  if ((rc = eval(sys, t + C2 * h, yt, k2, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C2 * h, yt, k2, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A31 * k1[i] + A32 * k2[i]);
   }
-  if ((rc = eval(sys, t + C3 * h, yt, k3, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C3 * h, yt, k3, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A41 * k1[i] + A43 * k3[i]);
   }
-  if ((rc = eval(sys, t + C4 * h, yt, k4, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C4 * h, yt, k4, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A51 * k1[i] + A53 * k3[i] + A54 * k4[i]);
   }
-  if ((rc = eval(sys, t + C5 * h, yt, k5, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C5 * h, yt, k5, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A61 * k1[i] + A64 * k4[i] + A65 * k5[i]);
   }
-  if ((rc = eval(sys, t + C6 * h, yt, k6, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C6 * h, yt, k6, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A71 * k1[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
   }
-  if ((rc = eval(sys, t + C7 * h, yt, k7, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C7 * h, yt, k7, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A81 * k1[i] + A84 * k4[i] + A85 * k5[i] + A86 * k6[i] + A87 * k7[i]);
   }
-  if ((rc = eval(sys, t + C8 * h, yt, k8, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C8 * h, yt, k8, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A91 * k1[i] + A94 * k4[i] + A95 * k5[i] + A96 * k6[i] + A97 * k7[i] +
                          A98 * k8[i]);
   }
-  if ((rc = eval(sys, t + C9 * h, yt, k9, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C9 * h, yt, k9, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A101 * k1[i] + A104 * k4[i] + A105 * k5[i] + A106 * k6[i] +
                          A107 * k7[i] + A108 * k8[i] + A109 * k9[i]);
   }
-  if ((rc = eval(sys, t + C10 * h, yt, k10, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C10 * h, yt, k10, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A111 * k1[i] + A114 * k4[i] + A115 * k5[i] + A116 * k6[i] +
                          A117 * k7[i] + A118 * k8[i] + A119 * k9[i] + A1110 * k10[i]);
   }
-  if ((rc = eval(sys, t + C11 * h, yt, k11, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C11 * h, yt, k11, nfev)) != 0) {
     return rc;
   }
   const double tph = t + h;
@@ -304,7 +298,7 @@ dop853_step_n(const gd_ode_system *sys, size_t n, double t, double h, const doub
                          A127 * k7[i] + A128 * k8[i] + A129 * k9[i] + A1210 * k10[i] +
                          A1211 * k11[i]);
   }
-  if ((rc = eval(sys, tph, yt, k12, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, tph, yt, k12, nfev)) != 0) {
     return rc;
   }
 
@@ -337,7 +331,7 @@ dop853_step_n(const gd_ode_system *sys, size_t n, double t, double h, const doub
   /* FSAL stage only for an accepted step (dop853.f evaluates it after the acceptance test);
    * a non-finite derivative there rejects the step like a non-finite state */
   if (e <= 1.0) {
-    if ((rc = eval(sys, tph, yn, k13, nfev)) != 0) {
+    if ((rc = gd_ode_eval(sys, tph, yn, k13, nfev)) != 0) {
       return rc;
     }
     double fin13 = 0.0;
@@ -379,21 +373,21 @@ dop853_dense_prepare_n(const gd_ode_system *sys, size_t n, double t, double h,
     yt[i] = y0[i] + h * (A141 * k1[i] + A147 * k7[i] + A148 * k8[i] + A149 * k9[i] +
                          A1410 * k10[i] + A1411 * k11[i] + A1412 * k12[i] + A1413 * k13[i]);
   }
-  if ((rc = eval(sys, t + C14 * h, yt, k14, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C14 * h, yt, k14, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A151 * k1[i] + A156 * k6[i] + A157 * k7[i] + A158 * k8[i] +
                          A1511 * k11[i] + A1512 * k12[i] + A1513 * k13[i] + A1514 * k14[i]);
   }
-  if ((rc = eval(sys, t + C15 * h, yt, k15, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C15 * h, yt, k15, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A161 * k1[i] + A166 * k6[i] + A167 * k7[i] + A168 * k8[i] +
                          A169 * k9[i] + A1613 * k13[i] + A1614 * k14[i] + A1615 * k15[i]);
   }
-  if ((rc = eval(sys, t + C16 * h, yt, k16, nfev)) != 0) {
+  if ((rc = gd_ode_eval(sys, t + C16 * h, yt, k16, nfev)) != 0) {
     return rc;
   }
 

@@ -65,7 +65,7 @@
 /** Largest step ratio (DOPRI5 FAC2 = 10). */
 #define DOPRI5_FACMAX 10.0
 
-enum { DOPRI5_STAGES = 7, DOPRI5_NEW_EVALS = 6, DOPRI5_DENSE = 5 };
+enum { DOPRI5_STAGES = 7, DOPRI5_DENSE = 5 };
 /** System size with its own unrolled copy of the step (the 4-state lumped gear model,
  *  y = [φ1, φ2, ω1, ω2], is most of the work of a sweep); other sizes use the loop. */
 #define GD_DOPRI5_FIXED_DIM ((size_t)4)
@@ -78,7 +78,6 @@ static inline __attribute__((always_inline)) int
 dopri5_step_n(const gd_ode_system *sys, size_t n, double t, double h, const double *y,
               double *const *k, double *ynew, double *ytmp, double rtol, double atol,
               double *err, unsigned long *nfev) {
-  void *ctx = sys->ctx;
   /* The vectors are distinct workspace blocks: restrict lets the compiler keep the stage
    * loops in registers / vectorise them. */
   const double *restrict k1 = k[0];
@@ -92,46 +91,39 @@ dopri5_step_n(const gd_ode_system *sys, size_t n, double t, double h, const doub
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A21 * k1[i]);
   }
-  if ((rc = sys->rhs(t + C2 * h, yt, k2, ctx)) != 0) {
-    *nfev += 1;
+  if ((rc = gd_ode_eval(sys, t + C2 * h, yt, k2, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A31 * k1[i] + A32 * k2[i]);
   }
-  if ((rc = sys->rhs(t + C3 * h, yt, k3, ctx)) != 0) {
-    *nfev += 2;
+  if ((rc = gd_ode_eval(sys, t + C3 * h, yt, k3, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
   }
-  if ((rc = sys->rhs(t + C4 * h, yt, k4, ctx)) != 0) {
-    *nfev += 3;
+  if ((rc = gd_ode_eval(sys, t + C4 * h, yt, k4, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
   }
-  if ((rc = sys->rhs(t + C5 * h, yt, k5, ctx)) != 0) {
-    *nfev += 4;
+  if ((rc = gd_ode_eval(sys, t + C5 * h, yt, k5, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yt[i] = y0[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
   }
-  if ((rc = sys->rhs(t + h, yt, k6, ctx)) != 0) {
-    *nfev += 5;
+  if ((rc = gd_ode_eval(sys, t + h, yt, k6, nfev)) != 0) {
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
     yn[i] = y0[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
   }
-  if ((rc = sys->rhs(t + h, yn, k7, ctx)) != 0) {
-    *nfev += 6;
+  if ((rc = gd_ode_eval(sys, t + h, yn, k7, nfev)) != 0) {
     return rc;
   }
-  *nfev += DOPRI5_NEW_EVALS;
 
   /* Hairer's norm; `finite` stays 0 unless ynew has an Inf/NaN (0·Inf = NaN), which then
    * propagates into err so that the caller sees one non-finite number. */

@@ -473,10 +473,9 @@ gd_status gd_ode_advance(gd_ode *ode, double t_stop, gd_ode_observer observer, v
     ++steps;
 
     double e = 0.0;
-    if (ode->dense_pending) { /* the trial overwrites ynew and the stages */
-      ode->dense_pending = false;
-      ode->dense_valid = false;
-    }
+    /* the trial overwrites ynew and the stages: the last step's dense output is gone */
+    ode->dense_pending = false;
+    ode->dense_valid = false;
     const int rc = type->step(&ode->sys, t0, h, ode->y, ode->k, ode->ynew, ode->ytmp, rtol,
                               atol, &e, &ode->stats.rhs_evals);
     if (rc != 0) {
@@ -500,8 +499,6 @@ gd_status gd_ode_advance(gd_ode *ode, double t_stop, gd_ode_observer observer, v
     after_reject = false;
     nonfinite = false;
     const double t1 = last ? t_stop : t0 + h; /* bit-exact stop time */
-    ode->dense_valid = false;
-    ode->dense_pending = false;
     ode->dense_t0 = t0;
     ode->dense_h = h;
 

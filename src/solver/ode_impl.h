@@ -62,6 +62,14 @@ typedef struct {
   void (*dense_eval)(size_t dim, const double *cont, double theta, double *yout);
 } gd_ode_stepper_type;
 
+/** One rhs evaluation of a stepper, counted in *nfev whether or not it fails. */
+static inline __attribute__((always_inline)) int gd_ode_eval(const gd_ode_system *sys, double t,
+                                                             const double *y, double *f,
+                                                             unsigned long *nfev) {
+  *nfev += 1;
+  return sys->rhs(t, y, f, sys->ctx);
+}
+
 /** Dormand–Prince 5(4), src/solver/dopri5.c. */
 extern const gd_ode_stepper_type gd_ode_stepper_dopri5;
 /** Dormand–Prince 8(5,3) (Hairer's DOP853), src/solver/dop853.c. */
@@ -74,7 +82,7 @@ const char *gd_ode_stepper_names(void);
 
 /** PI step-size controller state (control.c). */
 typedef struct {
-  double alpha;   /**< exponent of the current error, 1/(q+1) − 0.75·beta */
+  double alpha;   /**< exponent of the current error, 1/(q+1) − beta_weight·beta */
   double beta;    /**< exponent of the previous error (Gustafsson's PI term) */
   double safety;  /**< safety factor on the optimal step */
   double facmin;  /**< smallest ratio h_new / h */
