@@ -4,7 +4,7 @@
 set -euo pipefail
 # python3: the CLI tests read JSON output with /usr/bin/python3 (json, subprocess).
 # libcairo2-dev, libpng-dev: the plots are drawn once through PLplot's extcairo device onto a
-# cairo recording surface and encoded by geardyn (src/report/plot_surface.c).
+# cairo recording surface and encoded by geardyn (src/report/plot_page.c).
 PKGS=(build-essential cmake pkg-config libyaml-dev libjansson-dev libplplot-dev
       plplot-driver-cairo libcairo2-dev libpng-dev libcmocka-dev libfftw3-dev python3)
 if [ "${1:-}" = "--bench" ]; then

@@ -208,8 +208,9 @@ int cli_multi_sweep(const cli_args *a, const char *file, const cli_case_spec *sp
                     const char *what, const char *compare_title, cli_sweep_run *runs,
                     double *wall);
 void cli_sweep_runs_free(cli_sweep_run *runs, size_t n);
-/** Largest K_v of a direction (0 if pts is NULL). */
-double cli_max_kv(const gd_point *pts, unsigned n);
+/** Largest K_v of a direction (0 if pts is NULL) and, if speed is not NULL, the pinion
+ *  speed (rad/s) where it occurs. */
+double cli_max_kv(const gd_point *pts, unsigned n, double *speed);
 
 /* ---- commands -------------------------------------------------------------------------- */
 int cmd_demo(const cli_args *a);

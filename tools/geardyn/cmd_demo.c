@@ -32,8 +32,8 @@ static const cli_case_spec demo_specs[] = {
 
 static void print_comparison(const cli_sweep_run *runs) {
   const gd_sweep_result *s = runs[0].r, *h = runs[1].r;
-  const double su = cli_max_kv(s->up, s->n), sd = cli_max_kv(s->down, s->n);
-  const double hu = cli_max_kv(h->up, h->n), hd = cli_max_kv(h->down, h->n);
+  const double su = cli_max_kv(s->up, s->n, NULL), sd = cli_max_kv(s->down, s->n, NULL);
+  const double hu = cli_max_kv(h->up, h->n, NULL), hd = cli_max_kv(h->down, h->n, NULL);
   printf("hcr relative to standard: max K_v");
   if (su > 0.0 && hu > 0.0) {
     printf(" up %+.1f %%", 100.0 * (hu / su - 1.0));

@@ -208,7 +208,7 @@ static int write_info_json(const cli_args *a, const char *json) {
     gd_error_set(&err, GD_EIO, "%s: cannot write info.json", cli_out_dir_name(a->out_dir));
     return cli_outdir_fail(&od, &err);
   }
-  const int ok_write = fputs(json, f) >= 0 && fputc('\n', f) != EOF;
+  const int ok_write = fputs(json, f) >= 0; /* gd_info_json ends with a newline */
   if (fclose(f) != 0 || !ok_write) {
     gd_error_set(&err, GD_EIO, "%s: cannot write info.json", cli_out_dir_name(a->out_dir));
     return cli_outdir_fail(&od, &err);
@@ -242,7 +242,7 @@ int cmd_info(const cli_args *a) {
     }
   }
   if (a->json) {
-    printf("%s\n", json);
+    fputs(json, stdout); /* ends with a newline */
   } else {
     printf("%s (%s)\n\n", c.cfg.name, c.cfg.source);
     print_geometry(stdout, c.pair);

@@ -17,18 +17,6 @@ unsigned cli_sweep_total_points(const gd_sweep_params *p) {
 
 static const char *dir_name(gd_sweep_direction d) { return d == GD_SWEEP_UP ? "up" : "down"; }
 
-/** Max K_v of one direction and its speed (rad/s). */
-static void kv_max(const gd_point *pts, unsigned n, double *kv, double *speed) {
-  *kv = 0.0;
-  *speed = 0.0;
-  for (unsigned i = 0; i < n; ++i) {
-    if (pts[i].dynamic_factor > *kv) {
-      *kv = pts[i].dynamic_factor;
-      *speed = pts[i].pinion_speed;
-    }
-  }
-}
-
 static double point_fraction(const gd_point *p, int back) {
   return back ? p->back_contact_fraction : p->contact_loss_fraction;
 }
@@ -86,8 +74,8 @@ void cli_print_sweep_summary(FILE *f, const char *label, const cli_case *c,
     if (dirs[d] == NULL) {
       continue;
     }
-    double kv = 0.0, w = 0.0;
-    kv_max(dirs[d], r->n, &kv, &w);
+    double w = 0.0;
+    const double kv = cli_max_kv(dirs[d], r->n, &w);
     fprintf(f, "  max K_v %-4s           %.4f at %.0f rpm\n", dir_name((gd_sweep_direction)d), kv,
             cli_rad_s_to_rpm(w));
   }
@@ -214,8 +202,8 @@ static int sweep_torques(const cli_args *a) {
   }
   printf("torque, N m   max K_v up   max K_v down\n");
   for (size_t i = 0; i < a->n_torques; ++i) {
-    printf("%11g   %10.4f   %12.4f\n", a->torques[i], cli_max_kv(runs[i].r->up, runs[i].r->n),
-           cli_max_kv(runs[i].r->down, runs[i].r->n));
+    printf("%11g   %10.4f   %12.4f\n", a->torques[i], cli_max_kv(runs[i].r->up, runs[i].r->n, NULL),
+           cli_max_kv(runs[i].r->down, runs[i].r->n, NULL));
   }
   printf("wall time %.3g s; written to %s/ (torque_*Nm/, compare.png/.svg)\n", wall,
          cli_out_dir_name(a->out_dir));

@@ -158,10 +158,16 @@ int cli_multi_sweep(const cli_args *a, const char *file, const cli_case_spec *sp
   return GD_EXIT_OK;
 }
 
-double cli_max_kv(const gd_point *pts, unsigned n) {
-  double kv = 0.0;
+double cli_max_kv(const gd_point *pts, unsigned n, double *speed) {
+  double kv = 0.0, w = 0.0;
   for (unsigned i = 0; pts != NULL && i < n; ++i) {
-    kv = pts[i].dynamic_factor > kv ? pts[i].dynamic_factor : kv;
+    if (pts[i].dynamic_factor > kv) {
+      kv = pts[i].dynamic_factor;
+      w = pts[i].pinion_speed;
+    }
+  }
+  if (speed != NULL) {
+    *speed = w;
   }
   return kv;
 }

@@ -68,9 +68,11 @@ int cli_plots_enabled(int quiet) {
   if (gd_plot_available()) {
     return 1;
   }
-  if (!quiet) {
+  static int warned = 0; /* one warning per process (cli.h), however many calls */
+  if (!quiet && !warned) {
     cli_errorf("warning: PLplot's cairo devices (package plplot-driver-cairo) are missing; "
                "plots are skipped");
+    warned = 1;
   }
   return 0;
 }
