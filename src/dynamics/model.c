@@ -54,10 +54,6 @@ static gd_status model_init_friction(gd_model *m, const gd_friction_params *fp,
   }
   const size_t n = gd_sort_unique(m->breakpoints, ns + nf);
   m->n_breakpoints = n;
-  m->rigid_inertia = 1.0 / (m->inv_j1 * m->rb1 * m->rb1) + 1.0 / (m->inv_j2 * m->rb2 * m->rb2);
-  m->inv_rigid_inertia = 1.0 / m->rigid_inertia;
-  m->inv_rb1 = 1.0 / m->rb1;
-  m->inv_rb2 = 1.0 / m->rb2;
   return GD_OK;
 }
 
@@ -128,6 +124,11 @@ gd_status gd_model_create(const gd_pair *pair, const gd_stiffness *stiffness,
   m->inv_j1 = 1.0 / g->gear[GD_PINION].inertia;
   m->inv_j2 = 1.0 / g->gear[GD_GEAR].inertia;
   m->load_torque2 = params->torque * m->rb2 / m->rb1;
+  /* rigid-mode constants (friction's projection, the per-pair form) */
+  m->rigid_inertia = 1.0 / (m->inv_j1 * m->rb1 * m->rb1) + 1.0 / (m->inv_j2 * m->rb2 * m->rb2);
+  m->inv_rigid_inertia = 1.0 / m->rigid_inertia;
+  m->inv_rb1 = 1.0 / m->rb1;
+  m->inv_rb2 = 1.0 / m->rb2;
   m->backlash = pp->backlash;
   m->k_mean = gd_stiffness_mean(stiffness);
   m->m_e = 1.0 / (m->rb1 * m->rb1 * m->inv_j1 + m->rb2 * m->rb2 * m->inv_j2);
@@ -161,13 +162,6 @@ gd_status gd_model_create(const gd_pair *pair, const gd_stiffness *stiffness,
     m->params.pitch_error[1] = params->pitch_error[1];
     m->params.n_pitch_error[0] = params->n_pitch_error[0];
     m->params.n_pitch_error[1] = params->n_pitch_error[1];
-    if (m->friction == NULL) { /* the rigid-mode constants are used by no one else */
-      m->rigid_inertia =
-          1.0 / (m->inv_j1 * m->rb1 * m->rb1) + 1.0 / (m->inv_j2 * m->rb2 * m->rb2);
-      m->inv_rigid_inertia = 1.0 / m->rigid_inertia;
-      m->inv_rb1 = 1.0 / m->rb1;
-      m->inv_rb2 = 1.0 / m->rb2;
-    }
     st = gd_pairs_create(m, err);
     if (st != GD_OK) {
       m->params.pitch_error[0] = NULL;
@@ -434,9 +428,10 @@ void gd_model_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->dte = q.x - q.te;
   obs->stiffness = q.k;
   obs->contact = m->contact;
-  obs->force = gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
+  obs->force = m->load_dependent
+                   ? model_force_load_dependent(m, &q)
+                   : gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
   if (m->load_dependent) {
-    obs->force = model_force_load_dependent(m, &q);
     /* the secant stiffness at the current load: elastic force / spring compression */
     const double u = m->contact == GD_CONTACT_BACK ? -(q.x + m->backlash) : q.x;
     if (m->contact != GD_CONTACT_LOSS && u > 0.0) {

@@ -195,11 +195,6 @@ static inline void gd_model_common_kin(const gd_model *m, double t, const double
   *xdot = q.xdot;
 }
 
-/* Clamps a phase into the current window (model_window_phase). */
-static inline double gd_model_window_phase(const gd_model *m, double phase) {
-  return model_window_phase(m, phase);
-}
-
 /* Per-pair form (model_pairs.c). */
 gd_status gd_pairs_create(gd_model *m, gd_error *err);
 void gd_pairs_destroy(gd_pairs **p);

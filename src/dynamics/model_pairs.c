@@ -184,7 +184,7 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
   const int all = what == GD_PKIN_ALL, all_w = what != GD_PKIN_RHS;
   const int back = all || pp->on_b != 0;
   gd_model_common_kin(m, t, y, &q->phase, &q->te, &q->x, &q->xdot);
-  q->pk = gd_model_window_phase(m, q->phase);
+  q->pk = model_window_phase(m, q->phase);
   if (pp->seg) {
     q->nw = pp->nw;
     q->nb = pp->nb;
@@ -328,7 +328,7 @@ static void pairs_kin_light(const gd_model *m, double t, const double *y, gd_pki
     }
     return;
   }
-  const double pk = gd_model_window_phase(m, q->phase);
+  const double pk = model_window_phase(m, q->phase);
   const double nw = floor(pk), nb = floor(pk + pp->delta);
   for (int j = 0; j < pp->n; ++j) {
     q->ew[j] = pair_error(pp, nw - (double)j, 0);
@@ -391,8 +391,8 @@ void gd_pairs_set_window(gd_model *m) {
   if (!(m->win_lo < m->win_hi)) {
     return;
   }
-  const double a = gd_model_window_phase(m, m->win_lo);
-  const double b = gd_model_window_phase(m, m->win_hi);
+  const double a = model_window_phase(m, m->win_lo);
+  const double b = model_window_phase(m, m->win_hi);
   const double mid = 0.5 * (m->win_lo + m->win_hi);
   pp->nw = floor(mid);
   pp->nb = floor(mid + pp->delta);
