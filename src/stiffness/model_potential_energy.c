@@ -102,6 +102,7 @@ typedef struct {
   gd_kz_tables *ld;
   size_t n_col;
   size_t ld_home;  /**< the column of the configured torque (where brackets are sought first) */
+  int ld_home_own; /**< 1: that column is this state itself (built once), not in ld */
   double *ld_force;
   double *ld_kc;   /**< k(p, T_i): [s][i][GD_CUBIC_N] */
   double *ld_sigc; /**< σ_j(p, T_i): [s][i][j][GD_CUBIC_N] */
@@ -390,6 +391,16 @@ static gd_status ld_check(const pe_state *st, const double *grid, gd_error *err)
  * secant slope Δ > 0 is monotone if 0 <= m0/Δ, m1/Δ <= 3 (their sufficient region). */
 #define GD_PE_MONOTONE_RATIO 3.0
 
+/* Column i of the load-dependent grid: the state itself at the configured torque (its
+ * tables are that column), else the tables built for the other torques. */
+static const pe_state *ld_column(const pe_state *st, size_t i) {
+  if (st->ld_home_own && i == st->ld_home) {
+    return st;
+  }
+  const size_t j = st->ld_home_own && i > st->ld_home ? i - 1 : i;
+  return st->ld->k[j]->state;
+}
+
 /* Tangents of the force-deflection relations at one phase node s: the nodes (X_i, F_i) of
  * the mesh and (X_i, σ_ij F_i) of every pair, by the three-point rule (linear in the values:
  * the pairs' tangents add up to the mesh's). The origin is not a node: below X_0 the
@@ -401,7 +412,7 @@ static gd_status ld_node_tangents(pe_state *st, size_t s, const double *grid, do
   const size_t n = st->n_col, ns = (size_t)st->n_slot;
   double x[GD_PE_MAX_GRID], y[GD_PE_MAX_GRID], m[GD_PE_MAX_GRID];
   for (size_t i = 0; i < n; ++i) {
-    const pe_state *col = st->ld->k[i]->state;
+    const pe_state *col = ld_column(st, i);
     x[i] = st->ld_force[i] / col->kc[s * GD_CUBIC_N];
     y[i] = st->ld_force[i];
   }
@@ -431,7 +442,7 @@ static gd_status ld_node_tangents(pe_state *st, size_t s, const double *grid, do
   }
   for (size_t j = 0; j < ns; ++j) {
     for (size_t i = 0; i < n; ++i) {
-      const pe_state *col = st->ld->k[i]->state;
+      const pe_state *col = ld_column(st, i);
       y[i] = col->sigc[(s * ns + j) * GD_CUBIC_N] * st->ld_force[i];
     }
     if (n == 1) {
@@ -457,9 +468,25 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_
   if (rc != GD_OK) {
     return rc;
   }
-  rc = gd_kz_tables_create_mods(pair, params->mods, grid, n, n_phase, &st->ld, err);
-  if (rc != GD_OK) {
-    return rc;
+  /* the configured torque's column is this state (pe_create built it with the same pair,
+   * modifications and phases): tables only for the other torques */
+  double others[GD_PE_MAX_GRID];
+  size_t n_other = 0;
+  st->ld_home = 0;
+  st->ld_home_own = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!st->ld_home_own && grid[i] == params->torque) {
+      st->ld_home = i;
+      st->ld_home_own = 1;
+    } else {
+      others[n_other++] = grid[i];
+    }
+  }
+  if (n_other > 0) {
+    rc = gd_kz_tables_create_mods(pair, params->mods, others, n_other, n_phase, &st->ld, err);
+    if (rc != GD_OK) {
+      return rc;
+    }
   }
   const size_t nn = st->n_node, ns = (size_t)st->n_slot, nt = n;
   st->n_col = n;
@@ -479,10 +506,7 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_
   const double rb1 = gd_pair_get_geom(pair)->gear[GD_PINION].base_radius;
   for (size_t i = 0; rc == GD_OK && i < n; ++i) {
     st->ld_force[i] = grid[i] / rb1;
-    if (grid[i] == params->torque) {
-      st->ld_home = i;
-    }
-    const pe_state *col = st->ld->k[i]->state;
+    const pe_state *col = ld_column(st, i);
     if (col->n_node != nn || col->n_slot != st->n_slot ||
         memcmp(col->node_p, st->node_p, (nn + 1) * sizeof *st->node_p) != 0) {
       rc = gd_error_set(err, GD_EINVAL, "load-dependent tables on different phase nodes");
@@ -712,7 +736,7 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
   if (u == NULL || force == NULL) {
     return;
   }
-  if (st->ld == NULL) {
+  if (st->n_col == 0) { /* not load dependent */
     for (int j = 0; j < n; ++j) {
       force[j] = u[j] > 0.0 && kappa[j] > 0.0 ? kappa[j] * u[j] : 0.0;
     }
