@@ -122,21 +122,8 @@ double gd_root_track_contact_ratio(const gd_root_track *t) { return t->eps; }
 
 /* Weights of the pairs at wrapped phase w (pair j of age w + j); returns their count. */
 static int pair_weights(const gd_root_track *t, double w, double *weight, double *total) {
-  int n = 0;
-  while (n < GD_ROOT_TRACK_MAX_PAIRS && w + (double)n < t->eps) {
-    ++n;
-  }
-  if (t->resolves_pairs) {
-    gd_stiffness_pairs_eval(t->stiffness, w, n, NULL, weight, NULL); /* one table lookup */
-  }
-  *total = 0.0;
-  for (int j = 0; j < n; ++j) {
-    if (!t->resolves_pairs) {
-      weight[j] = 1.0;
-    }
-    *total += weight[j];
-  }
-  return n;
+  return gd_stiffness_pair_weights(t->stiffness, w, t->eps, GD_ROOT_TRACK_MAX_PAIRS, weight,
+                                   total);
 }
 
 /* Cyclic distance between two phases in [0, 1). */

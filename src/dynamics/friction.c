@@ -120,19 +120,8 @@ size_t gd_friction_breakpoints(const gd_friction *f, const double **phases) {
  * ago, one table lookup for all of them); returns their count. A model that does not know
  * its pairs (table) shares equally. */
 static int pair_weights(const gd_friction *f, double w, double *weight, double *total) {
-  int n = 0;
-  while (n < f->max_pairs && w + (double)n < f->path.contact_ratio) {
-    ++n;
-  }
-  gd_stiffness_pairs_eval(f->stiffness, w, n, NULL, weight, NULL);
-  *total = 0.0;
-  for (int j = 0; j < n; ++j) {
-    if (weight[j] < 0.0) {
-      weight[j] = 1.0;
-    }
-    *total += weight[j];
-  }
-  return n;
+  return gd_stiffness_pair_weights(f->stiffness, w, f->path.contact_ratio, f->max_pairs, weight,
+                                   total);
 }
 
 static double sign_of(double v) { return (v > 0.0) - (v < 0.0); }

@@ -121,6 +121,23 @@ void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n, const do
   }
 }
 
+int gd_stiffness_pair_weights(const gd_stiffness *s, double w, double eps, int max,
+                              double *weight, double *total) {
+  int n = 0;
+  while (n < max && w + (double)n < eps) {
+    ++n;
+  }
+  gd_stiffness_pairs_eval(s, w, n, NULL, weight, NULL);
+  *total = 0.0;
+  for (int j = 0; j < n; ++j) {
+    if (weight[j] < 0.0) {
+      weight[j] = 1.0;
+    }
+    *total += weight[j];
+  }
+  return n;
+}
+
 double gd_stiffness_pair_load_force(const gd_stiffness *s, double age, double d) {
   double kappa = 0.0, force = 0.0;
   gd_stiffness_pairs_eval(s, age, 1, &d, &kappa, &force);

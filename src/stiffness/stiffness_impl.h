@@ -62,6 +62,11 @@ double gd_stiffness_pair_stiffness(const gd_stiffness *s, double age);
  *  κ u[j]; 0 for u[j] <= 0 or kappa[j] <= 0. Pure, thread-safe. */
 void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n, const double *u,
                              double *kappa, double *force);
+/* Load-share weights of the pairs in contact at wrapped phase w (pair j of age w + j, ages
+ * below eps, at most max pairs): their stiffnesses κ_j from one lookup, 1 for a model that
+ * does not resolve pairs (κ < 0); returns their count and writes Σ weight into *total. */
+int gd_stiffness_pair_weights(const gd_stiffness *s, double w, double eps, int max,
+                              double *weight, double *total);
 
 /** Elastic force of one tooth pair of age `age` (mesh cycles since it entered contact) at its
  *  own deflection d (m; <= 0 gives 0), N. Load-dependent model: the pair's static
