@@ -41,7 +41,6 @@ static const double GD_PI = 3.14159265358979323846;
 
 const char *gd_strength_gear_name(int gear) { return gear == GD_GEAR ? "gear" : "pinion"; }
 
-static double involute(double a) { return tan(a) - a; }
 
 gd_status gd_root_section_factors(const gd_root_section *sec, double load_radius,
                                   gd_root_stress_factors *out, gd_error *err) {
@@ -61,7 +60,7 @@ gd_status gd_root_section_factors(const gd_root_section *sec, double load_radius
   const double r = fmin(load_radius, sec->tip_radius);
   const double a_en = acos(fmin(1.0, rb / r));
   const double gamma_e =
-      (GD_PI / 2.0 + 2.0 * sec->profile_shift * tan(an)) / z + involute(an) - involute(a_en);
+      (GD_PI / 2.0 + 2.0 * sec->profile_shift * tan(an)) / z + gd_involute(an) - gd_involute(a_en);
   const double a_Fen = a_en - gamma_e;
   const double h_F = rb / cos(a_Fen) - sec->section_height;
   if (!(h_F > 0.0)) {
