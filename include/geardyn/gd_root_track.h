@@ -81,6 +81,12 @@ void gd_root_track_max(const gd_root_track *t, double phase, double force, doubl
 void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, double *sigma_pinion,
                            double *sigma_gear);
 
+/** The entry phase of the tracked pair for a record whose first mesh phase is `phase`
+ *  (unwrapped): the first integer phase at or after it, a phase within 1e-6 cycles below
+ *  an integer counting as that integer (roundoff of a sample grid). Every writer of the
+ *  same record must use it, so that all track the same teeth. */
+double gd_root_track_entry_phase(double phase);
+
 /** Root stress (Pa) of the tracked pinion tooth [0] and the tracked gear tooth [1] at mesh
  *  phase `phase` (unwrapped) for the force F computed with stiffness k. The tracked teeth
  *  are the two teeth of the pair that enters contact at the mesh phase `entry_phase`

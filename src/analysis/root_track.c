@@ -212,6 +212,12 @@ void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, doub
  *  roundoff of unwrapped phases. */
 #define GD_ROOT_TRACK_AGE_TOL 1e-6
 
+/** Phases within this distance (mesh cycles) below an integer count as that integer when
+ *  the tracked pair's entry is placed (roundoff of the sample grid). */
+#define GD_ROOT_TRACK_ENTRY_TOL 1e-6
+
+double gd_root_track_entry_phase(double phase) { return ceil(phase - GD_ROOT_TRACK_ENTRY_TOL); }
+
 void gd_root_track_tracked(const gd_root_track *t, double entry_phase, double phase, double force,
                            double stiffness, double sigma[2]) {
   sigma[GD_PINION] = 0.0;

@@ -15,10 +15,6 @@ struct gd_timecsv {
   double entry_phase; /**< entry of the tracked pair: first integer phase of the record */
 };
 
-/** Phases within this distance (mesh cycles) below an integer count as that integer when
- *  the tracked pair's entry is placed (roundoff of the sample grid). */
-#define GD_TIMECSV_ENTRY_TOL 1e-6
-
 static gd_status timecsv_open(const char *path, const gd_root_track *root, gd_timecsv **out,
                               gd_error *err) {
   if (out == NULL) {
@@ -99,7 +95,7 @@ int gd_timecsv_row(const gd_model_obs *obs, void *ctx) {
   }
   if (w->root != NULL) {
     if (!w->have_entry) {
-      w->entry_phase = ceil(obs->mesh_phase - GD_TIMECSV_ENTRY_TOL);
+      w->entry_phase = gd_root_track_entry_phase(obs->mesh_phase);
       w->have_entry = 1;
     }
     double sig[2];

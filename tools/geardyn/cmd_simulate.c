@@ -80,7 +80,7 @@ static int keep_root_rows(sim_samples *s, const gd_model_obs *obs) {
 static int on_sample(const gd_model_obs *obs, void *ctx) {
   sim_samples *s = ctx;
   if (!s->have_entry) {
-    s->entry0 = ceil(obs->mesh_phase - CLI_SIM_ENTRY_TOL);
+    s->entry0 = gd_root_track_entry_phase(obs->mesh_phase); /* the pair time.csv tracks */
     s->have_entry = 1;
   }
   if (s->root != NULL && keep_root_rows(s, obs) != 0) {
