@@ -44,9 +44,5 @@ gd_status gd_write_sweep_csv(const char *path, const gd_sweep_result *r, gd_erro
       bad = write_row(f.fp, &r->down[i], "down") < 0;
     }
   }
-  if (bad) {
-    gd_out_file_abort(&f);
-    return gd_error_set(err, GD_EIO, "%s: write failed", path);
-  }
-  return gd_out_file_commit(&f, err);
+  return gd_out_file_finish(&f, bad, err);
 }

@@ -119,13 +119,7 @@ gd_status gd_timecsv_close(gd_timecsv **w, gd_error *err) {
     return GD_OK;
   }
   gd_timecsv *t = *w;
-  gd_status st;
-  if (t->failed) {
-    st = gd_error_set(err, GD_EIO, "%s: write failed", t->file.path);
-    gd_out_file_abort(&t->file);
-  } else {
-    st = gd_out_file_commit(&t->file, err);
-  }
+  const gd_status st = gd_out_file_finish(&t->file, t->failed, err);
   free(t);
   *w = NULL;
   return st;

@@ -36,14 +36,6 @@ static int put_shares(FILE *fp, const gd_mesh_state *st, int m) {
   return bad;
 }
 
-static gd_status finish(gd_out_file *f, int bad, const char *path, gd_error *err) {
-  if (bad) {
-    gd_out_file_abort(f);
-    return gd_error_set(err, GD_EIO, "%s: write failed", path);
-  }
-  return gd_out_file_commit(f, err);
-}
-
 gd_status gd_write_stiffness_tooth_csv(const char *path, const gd_stiffness *s, size_t n,
                                        const gd_mesh_state *states, gd_error *err) {
   if (path == NULL || s == NULL) {
@@ -90,7 +82,7 @@ gd_status gd_write_stiffness_tooth_csv(const char *path, const gd_stiffness *s, 
     }
     bad = bad || fprintf(f.fp, "," GD_OUT_NUM "\n", ms->modification * GD_OUT_UM_PER_M) < 0;
   }
-  return finish(&f, bad, path, err);
+  return gd_out_file_finish(&f, bad, err);
 }
 
 gd_status gd_write_root_stress_csv(const char *path, const gd_track_point *pts, size_t n,
@@ -117,7 +109,7 @@ gd_status gd_write_root_stress_csv(const char *path, const gd_track_point *pts, 
                   t->radius[0] * GD_OUT_MM_PER_M, t->radius[1] * GD_OUT_MM_PER_M,
                   t->root_stress[0] * GD_OUT_MPA_PER_PA, t->root_stress[1] * GD_OUT_MPA_PER_PA) < 0;
   }
-  return finish(&f, bad, path, err);
+  return gd_out_file_finish(&f, bad, err);
 }
 
 gd_status gd_write_ste_revolution_csv(const char *path, const gd_mesh_state *states,
@@ -149,5 +141,5 @@ gd_status gd_write_ste_revolution_csv(const char *path, const gd_mesh_state *sta
     bad = bad || fprintf(f.fp, "," GD_OUT_NUM "," GD_OUT_NUM "\n", ms->k_secant,
                          ms->modification * GD_OUT_UM_PER_M) < 0;
   }
-  return finish(&f, bad, path, err);
+  return gd_out_file_finish(&f, bad, err);
 }

@@ -97,11 +97,7 @@ gd_status gd_json_write_file(const char *path, const json_t *root, gd_error *err
   }
   int bad = fputs(text, f.fp) < 0;
   free(text);
-  if (bad) {
-    gd_out_file_abort(&f);
-    return gd_error_set(err, GD_EIO, "%s: write failed", path);
-  }
-  return gd_out_file_commit(&f, err);
+  return gd_out_file_finish(&f, bad, err);
 }
 
 /* Tip relief and pitch errors of one gear, in the input's units. */

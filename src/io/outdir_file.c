@@ -96,3 +96,12 @@ void gd_out_file_abort(gd_out_file *f) {
     f->tmp[0] = '\0';
   }
 }
+
+gd_status gd_out_file_finish(gd_out_file *f, int bad, gd_error *err) {
+  if (bad) {
+    const gd_status st = gd_error_set(err, GD_EIO, "%s: write failed", f->path);
+    gd_out_file_abort(f);
+    return st;
+  }
+  return gd_out_file_commit(f, err);
+}
