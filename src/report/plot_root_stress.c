@@ -9,8 +9,6 @@
 
 /** MPa per Pa: the plots show stresses in MPa. */
 #define GD_ROOT_PLOT_MPA_PER_PA 1.0e-6
-/** rpm per rad/s. */
-#define GD_ROOT_PLOT_RPM_PER_RAD_S 9.5492965855137201461
 
 gd_status gd_plot_sweep_root_stress(const char *path_noext, const char *title,
                                     const gd_sweep_result *r, gd_error *err) {
@@ -28,7 +26,7 @@ gd_status gd_plot_sweep_root_stress(const char *path_noext, const char *title,
   size_t ns = 0;
   const gd_point *src = r->up != NULL ? r->up : r->down;
   for (size_t i = 0; i < n; ++i) {
-    speed[i] = src[i].pinion_speed * GD_ROOT_PLOT_RPM_PER_RAD_S;
+    speed[i] = src[i].pinion_speed * GD_PLOT_RPM_PER_RAD_S;
   }
   static const char *const names[2][2] = {{"pinion, up", "pinion, down"},
                                           {"gear, up", "gear, down"}};

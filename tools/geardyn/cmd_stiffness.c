@@ -35,8 +35,6 @@
 #define CLI_TRACK_JUMP_WIDTH 1e-9
 /** Samples per mesh cycle of ste_revolution.csv (pitch errors). */
 #define CLI_REVOLUTION_PER_CYCLE 64u
-/** N/m → N/µm is CLI_N_PER_M_TO_N_PER_UM; Pa → MPa: */
-#define CLI_PA_TO_MPA 1.0e-6
 
 typedef struct {
   gd_mesh *mesh;          /**< NULL: tooth mechanics unavailable */
