@@ -143,6 +143,9 @@ gd_contact_model gd_model_contact_model(const gd_model *m);
 /** Mesh cycles after which the excitation repeats: 1 without per-tooth errors, else z1
  *  (pinion errors only), z2 (gear errors only) or the hunting period lcm(z1, z2). */
 unsigned long gd_model_repeat_cycles(const gd_model *m);
+/** Mesh cycles of one revolution of the gear whose errors are recorded: z1 with pinion
+ *  errors (also when both gears have them), z2 with gear errors only, 1 without errors. */
+unsigned long gd_model_revolution_cycles(const gd_model *m);
 /** Back-flank phase offset δ of the per-pair model: back-flank pair j has the age
  *  p + δ − ⌊p + δ⌋ + j (docs/theory.md), mesh cycles. */
 double gd_model_back_offset(const gd_model *m);

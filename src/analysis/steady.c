@@ -20,14 +20,11 @@ unsigned gd_steady_record_cycles(const gd_model *m, const gd_steady_params *sp) 
   if (repeat <= 1) {
     return record_cycles;
   }
-  const gd_pair_params *pp = gd_pair_get_params(gd_model_pair(m));
-  const unsigned long z1 = (unsigned long)pp->gear[GD_PINION].teeth;
-  const unsigned long z2 = (unsigned long)pp->gear[GD_GEAR].teeth;
-  /* revolutions of the gear that carries the errors: the repeat period itself when only one
-   * gear has them (z1 or z2); with both, whole pinion revolutions (the response repeats
-   * only after lcm(z1, z2), which record_excitation_period asks for) */
-  const unsigned long revolution = (repeat == z1 || repeat == z2) ? repeat : z1;
-  const unsigned long period = sp->record_excitation_period ? repeat : revolution;
+  /* whole revolutions of the gear that carries the errors (pinion revolutions when both
+   * have them; the response repeats only after lcm(z1, z2), which
+   * record_excitation_period asks for) */
+  const unsigned long period =
+      sp->record_excitation_period ? repeat : gd_model_revolution_cycles(m);
   const unsigned long n = (record_cycles + period - 1) / period;
   return (unsigned)((n > 0 ? n : 1) * period);
 }

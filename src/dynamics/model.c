@@ -378,6 +378,14 @@ unsigned long gd_model_repeat_cycles(const gd_model *m) {
   return e1 ? z1 : (e2 ? z2 : 1);
 }
 
+unsigned long gd_model_revolution_cycles(const gd_model *m) {
+  if (m->pairs == NULL) {
+    return 1;
+  }
+  const int e1 = m->pairs->err[0] != NULL, e2 = m->pairs->err[1] != NULL;
+  return e1 ? (unsigned long)m->pairs->z[0] : (e2 ? (unsigned long)m->pairs->z[1] : 1);
+}
+
 double gd_model_back_offset(const gd_model *m) {
   return m->pairs != NULL ? m->pairs->delta : 0.0;
 }

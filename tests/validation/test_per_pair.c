@@ -439,9 +439,39 @@ static void test_record_periods(void **state) {
   }
 }
 
+/* Both gears with errors and z1 dividing z2 (49/98): the hunting period lcm = z2 = 98, yet
+ * "revolutions" still means pinion revolutions (docs/input.md sweep.record_period): 100
+ * cycles round up to 147 = 3 · 49, not to 196 = 2 · 98 (a gear revolution). */
+static void test_record_periods_z1_divides_z2(void **state) {
+  (void)state;
+  double e1[49] = {0.0}, e2[98] = {0.0};
+  e1[3] = 2e-6;
+  e2[7] = -3e-6;
+  gd_model_params mp = gd_test_model_params();
+  mp.contact_model = GD_CONTACT_MODEL_PER_PAIR;
+  mp.pitch_error[GD_PINION] = e1;
+  mp.n_pitch_error[GD_PINION] = 49;
+  mp.pitch_error[GD_GEAR] = e2;
+  mp.n_pitch_error[GD_GEAR] = 98;
+  gd_pair_params pp = gd_test_paper_pair();
+  pp.gear[GD_GEAR].teeth = 98;
+  const gd_stiffness_params sp = gd_test_iso6336(GD_TEST_RAMP);
+  gd_test_case c;
+  gd_test_case_make(&c, &pp, &sp, &mp);
+  assert_int_equal(gd_model_repeat_cycles(c.model), 98);
+  assert_int_equal(gd_model_revolution_cycles(c.model), 49);
+  gd_steady_params st = gd_steady_params_default();
+  st.record_cycles = 100;
+  assert_int_equal(gd_steady_record_cycles(c.model, &st), 147);
+  st.record_excitation_period = 1;
+  assert_int_equal(gd_steady_record_cycles(c.model, &st), 196);
+  gd_test_case_free(&c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_record_periods),
+      cmocka_unit_test(test_record_periods_z1_divides_z2),
       cmocka_unit_test(test_back_offset),
       cmocka_unit_test(test_pair_sum_and_force_balance),
       cmocka_unit_test(test_early_tooth_carries_more),
