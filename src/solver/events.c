@@ -231,7 +231,12 @@ gd_status gd_ode_events_step(gd_ode *ode, double t0, double h, double t1, double
     return GD_OK;
   }
   /* The earliest first; then every function that has changed sign by tbest too: its root
-   * is within the tolerance of tbest (else it would have been found earlier). */
+   * is within the tolerance of tbest (else it would have been found earlier). One that is
+   * exactly 0 at tbest and on the other side at t1 is at its root too: when the root finder
+   * lands on g = 0 exactly (its early return), a function identical to the best one (the
+   * per-pair mesh: every error-free pair has the same deflection) has g = 0 there as well,
+   * and left out it would take its new sign from the restart value (~1e-20, either side)
+   * without an event, i.e. a mode that is never switched. */
   *t_event = tbest;
   double a = t0, fa = 0.0;
   ode->fired[0].index = best;
@@ -240,7 +245,8 @@ gd_status gd_ode_events_step(gd_ode *ode, double t0, double h, double t1, double
   ode->n_fired = 1;
   for (size_t j = 0; j < m; ++j) {
     const int s = (j == best) ? 0 : reference(ode, j, unknown, t0, tp, &a, &fa);
-    if (s != 0 && a < tbest && sgn(ode->g_best[j]) == -s) {
+    const int s_root = sgn(ode->g_best[j]);
+    if (s != 0 && a < tbest && (s_root == -s || (s_root == 0 && sgn(ode->g_new[j]) == -s))) {
       gd_ode_fired *f = &ode->fired[ode->n_fired++];
       f->index = j;
       f->direction = s < 0 ? 1 : -1;

@@ -385,6 +385,50 @@ static void test_simultaneous_events(void **state) {
   gd_ode_destroy(&ode);
 }
 
+/* ---- Simultaneous events found at an exact zero: g0 = g1 cross zero on a plateau of
+ * exact zeros (|y − 1/2| <= PLATEAU_HALF, y = t: ramp_rhs), so the root finder lands on g = 0 exactly.
+ * Both functions must still switch, at the same time on the plateau, once each (a mode
+ * left unswitched there was a missed contact switch of the per-pair mesh). */
+#define PLATEAU_HALF 1e-3
+
+static double plateau(double y) {
+  if (y < 0.5 - PLATEAU_HALF) {
+    return y - (0.5 - PLATEAU_HALF);
+  }
+  return y > 0.5 + PLATEAU_HALF ? y - (0.5 + PLATEAU_HALF) : 0.0;
+}
+
+static int plateau_g(double t, const double *y, double *g, void *ctx) {
+  (void)t;
+  (void)ctx;
+  g[0] = plateau(y[0]);
+  g[1] = plateau(y[0]);
+  return 0;
+}
+
+static void test_simultaneous_exact_zero(void **state) {
+  (void)state;
+  ev_log log = {0};
+  const gd_ode_system sys = {.dim = 1,
+                             .n_events = 2,
+                             .rhs = ramp_rhs,
+                             .events = plateau_g,
+                             .on_event = ramp_on_event,
+                             .ctx = &log};
+  const double y0 = 0.0;
+  const gd_ode_params p = test_params();
+  gd_ode *ode = ode_start(&sys, &p, 0.0, &y0);
+  gd_error err;
+  assert_int_equal(gd_ode_advance(ode, 1.0, NULL, NULL, &err), GD_OK);
+  assert_int_equal(log.n, 2);
+  assert_int_equal(log.idx[0] + log.idx[1], 1); /* one of each */
+  assert_true(log.t[0] == log.t[1]);
+  assert_true(fabs(log.t[0] - 0.5) <= PLATEAU_HALF);
+  assert_int_equal(log.dir[0], 1);
+  assert_int_equal(log.dir[1], 1);
+  gd_ode_destroy(&ode);
+}
+
 /* ---- The observer stops at an event-cut step: on_event has still been applied (state
  * consistent), and a further call continues correctly. Ball: first impact at t1. */
 static int stop_at_first_cut(const gd_ode *ode, double t0, double t1, void *ctx) {
@@ -449,6 +493,7 @@ int main(void) {
       cmocka_unit_test(test_earliest_first),
       cmocka_unit_test(test_mode_switch),
       cmocka_unit_test(test_simultaneous_events),
+      cmocka_unit_test(test_simultaneous_exact_zero),
       cmocka_unit_test(test_observer_stop_at_event),
       cmocka_unit_test(test_sliding_mode_bounded),
   };
