@@ -146,8 +146,9 @@ unsigned long gd_model_repeat_cycles(const gd_model *m);
 /** Mesh cycles of one revolution of the gear whose errors are recorded: z1 with pinion
  *  errors (also when both gears have them), z2 with gear errors only, 1 without errors. */
 unsigned long gd_model_revolution_cycles(const gd_model *m);
-/** Back-flank phase offset δ of the per-pair model: back-flank pair j has the age
- *  p + δ − ⌊p + δ⌋ + j (docs/theory.md), mesh cycles. */
+/** Back-flank phase offset δ (gd_pair_back_offset), mesh cycles: back-flank pair j has the
+ *  back age p + δ − ⌊p + δ⌋ + j (docs/theory.md); the per-pair model's back-flank stiffness
+ *  and both models' back-flank friction use it. */
 double gd_model_back_offset(const gd_model *m);
 
 /** Static state: x = F_s / k_mean, rates 0 (all of the rotation put on the pinion). */

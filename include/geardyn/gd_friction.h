@@ -112,13 +112,15 @@ int gd_friction_is_none(const gd_friction *f);
 const gd_contact_path *gd_friction_path(const gd_friction *f);
 
 /** Friction moments and power at mesh phase `phase` (any real, wrapped) for pinion speed Ω1
- *  (rad/s) and mesh force F (N; F <= 0 gives no friction: back-flank friction is not
- *  modelled). The pairs share F in proportion to their stiffness. Pure, no allocation. */
+ *  (rad/s) and a pushing mesh force F (N; F <= 0 gives no friction). The pairs share F in
+ *  proportion to their stiffness. A back-flank contact is evaluated as the working
+ *  configuration it mirrors (phase frac(ε_α − δ − p), compressive load; docs/theory.md
+ *  "Friction on the back flank"): same moments, same signs. Pure, no allocation. */
 void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, double mesh_force,
                       gd_friction_eval_result *out);
 /** Like gd_friction_eval, with the pair loads given: pair j (age frac(phase) + j, j < n, in
- *  contact while the age is below ε_α) carries load[j] N (<= 0: unloaded; back-flank
- *  friction is not modelled). out->pairs counts the loaded pairs. Pure, no allocation. */
+ *  contact while the age is below ε_α) carries load[j] N (<= 0: unloaded). out->pairs
+ *  counts the loaded pairs. Pure, no allocation. */
 void gd_friction_eval_loads(const gd_friction *f, double phase, double pinion_speed,
                             const double *load, int n, gd_friction_eval_result *out);
 /** Kinematics of pair j (0 = newest) at a phase; returns 0 if that pair is not in contact.

@@ -102,6 +102,14 @@ double gd_pair_phase_from_pinion_angle(const gd_pair *pair, double pinion_angle)
 /** Inverse of gd_pair_phase_from_pinion_angle. */
 double gd_pair_pinion_angle_from_phase(const gd_pair *pair, double phase);
 
+/** Back-flank phase offset δ, mesh cycles: when the working flank of a pinion tooth is at
+ *  age a on the line of action (base pitches from the start of active profile), its back
+ *  flank is at back age b = a + δ on the mirror line, counted from the pinion tip, where a
+ *  working pair of age ε_α − b would be (the back path is run backwards). From the tooth
+ *  thicknesses on the operating pitch circle and the backlash (docs/theory.md "Per-pair
+ *  contact"). */
+double gd_pair_back_offset(const gd_pair *pair);
+
 /** Involute function inv(α) = tan α − α. */
 double gd_involute(double alpha);
 /** Solves inv(α) = value for α in (0, π/2) to 1e-12 relative (Newton). */

@@ -130,6 +130,8 @@ gd_status gd_model_create(const gd_pair *pair, const gd_stiffness *stiffness,
   m->inv_rb1 = 1.0 / m->rb1;
   m->inv_rb2 = 1.0 / m->rb2;
   m->backlash = pp->backlash;
+  m->back_offset = gd_pair_back_offset(pair);
+  m->back_mirror = g->contact_ratio - m->back_offset;
   m->k_mean = gd_stiffness_mean(stiffness);
   m->m_e = 1.0 / (m->rb1 * m->rb1 * m->inv_j1 + m->rb2 * m->rb2 * m->inv_j2);
   m->proportional = params->damping_law == GD_DAMPING_PROPORTIONAL;
@@ -232,6 +234,19 @@ static double model_force_load_dependent(const gd_model *m, const gd_kin *q) {
   }
 }
 
+/* Friction of the lumped mesh force f at the (windowed) phase pk: on the working pairs
+ * while the working flank pushes (f > 0), on the back pairs while the back flank pushes
+ * (f < 0), at the positions of the mirror line (docs/theory.md "Friction on the back
+ * flank"); none in tension (damping pulling) or during contact loss. */
+static inline void model_friction(const gd_model *m, double pk, double f,
+                                  gd_friction_eval_result *fr) {
+  if (m->contact == GD_CONTACT_FLANK && f > 0.0) {
+    gd_friction_eval(m->friction, pk, m->speed, f, fr);
+  } else if (m->contact == GD_CONTACT_BACK && f < 0.0) {
+    gd_friction_eval(m->friction, m->back_mirror - pk, m->speed, -f, fr);
+  }
+}
+
 /* The lumped rhs; `plain` (a constant in each caller, so the branches fold away): no
  * friction and a force linear in x — the same arithmetic without the general form's
  * branches and friction result. */
@@ -250,8 +265,8 @@ model_rhs_impl(double t, const double *y, double *dydt, const gd_model *m, int p
   dydt[1] = y[3];
   gd_friction_eval_result fr = {0.0, 0.0, 0.0, 0};
   const int friction = !plain && m->friction != NULL;
-  if (friction && f > 0.0) {
-    gd_friction_eval(m->friction, q.pk, m->speed, f, &fr);
+  if (friction) {
+    model_friction(m, q.pk, f, &fr);
   }
   gd_model_accelerations(m, f, friction, fr.moment1, fr.moment2, dydt);
   return 0;
@@ -386,9 +401,7 @@ unsigned long gd_model_revolution_cycles(const gd_model *m) {
   return e1 ? (unsigned long)m->pairs->z[0] : (e2 ? (unsigned long)m->pairs->z[1] : 1);
 }
 
-double gd_model_back_offset(const gd_model *m) {
-  return m->pairs != NULL ? m->pairs->delta : 0.0;
-}
+double gd_model_back_offset(const gd_model *m) { return m->back_offset; }
 
 void gd_model_set_phase_window(gd_model *m, double lo, double hi) {
   m->win_lo = lo;
@@ -449,9 +462,9 @@ void gd_model_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->friction_moment1 = 0.0;
   obs->friction_moment2 = 0.0;
   obs->friction_power = 0.0;
-  if (m->friction != NULL && m->contact != GD_CONTACT_LOSS && obs->force > 0.0) {
-    gd_friction_eval_result fr;
-    gd_friction_eval(m->friction, q.pk, m->speed, obs->force, &fr);
+  if (m->friction != NULL) {
+    gd_friction_eval_result fr = {0.0, 0.0, 0.0, 0};
+    model_friction(m, q.pk, obs->force, &fr);
     obs->friction_moment1 = fr.moment1;
     obs->friction_moment2 = fr.moment2;
     obs->friction_power = fr.power;

@@ -72,6 +72,9 @@ struct gd_model {
   gd_te_cache *te;               /* mutable cache of sin/cos of the TE phase (owned) */
   /* friction (NULL: none, the frictionless equations unchanged) */
   gd_friction *friction;         /* owned */
+  double back_offset;            /* δ (gd_pair_back_offset), mesh cycles */
+  double back_mirror;            /* ε_α − δ: the back pairs at phase p sit where the working
+                                    pairs of phase frac(back_mirror − p) would (friction) */
   double rigid_inertia;          /* J1/rb1^2 + J2/rb2^2, kg: rigid-mode projection */
   double inv_rb1, inv_rb2;       /* 1/rb, 1/m */
   double inv_rigid_inertia;      /* 1/kg */

@@ -34,7 +34,6 @@
 
 #include "stiffness/stiffness_impl.h"
 
-#define GD_PI 3.14159265358979323846264338327950
 
 static double frac(double v) { return gd_phase_wrap(v); }
 
@@ -54,38 +53,6 @@ static double pair_error(const gd_pairs *pp, double nu, int back) {
     e += pp->err[1][mod_teeth(back ? nu + 1.0 : nu, pp->z[1])];
   }
   return e;
-}
-
-/* Back-flank phase offset δ (docs/theory.md "Per-pair contact"): pinion tooth ν passes the
- * pitch point on the working line at age a_P (the path from the start of active profile to
- * the pitch point, in base pitches) and, after turning by its thickness on the operating
- * pitch circle s_w1 / r_w1, on the back line at back age ε − a_P, so b = a + δ with
- * δ = ε − 2 a_P − s_w1 / p_w. s_w1 is the generated thickness minus half of the backlash
- * not already given by the centre distance (both gears thinned alike). */
-static double back_offset(const gd_pair *pair) {
-  const gd_pair_geom *g = gd_pair_get_geom(pair);
-  const gd_pair_params *pp = gd_pair_get_params(pair);
-  const double aw = g->operating_pressure_angle;
-  const double alpha = pp->pressure_angle;
-  const double rb1 = g->gear[GD_PINION].base_radius;
-  const double rb2 = g->gear[GD_GEAR].base_radius;
-  const double ra2 = g->gear[GD_GEAR].tip_radius;
-  const double line = g->center_distance * sin(aw);
-  const double s_sap = line - sqrt(ra2 * ra2 - rb2 * rb2);
-  const double a_p = (rb1 * tan(aw) - s_sap) / g->base_pitch;
-  double sw[2];
-  for (int i = 0; i < 2; ++i) {
-    const double z = (double)pp->gear[i].teeth;
-    const double rw = g->gear[i].operating_pitch_radius;
-    sw[i] = rw * ((GD_PI + 4.0 * pp->gear[i].profile_shift * tan(alpha)) / z +
-                  2.0 * (gd_involute(alpha) - gd_involute(aw)));
-  }
-  const double pw =
-      2.0 * GD_PI * g->gear[GD_PINION].operating_pitch_radius / (double)pp->gear[GD_PINION].teeth;
-  const double j_geom = pw - sw[0] - sw[1]; /* circumferential, on the operating circle */
-  const double j_t = pp->backlash / cos(aw);
-  const double s1 = sw[0] - 0.5 * (j_t - j_geom);
-  return g->contact_ratio - 2.0 * a_p - s1 / pw;
 }
 
 /* Stiffness κ of one pair of age a on the working path (0 outside [0, ε)); models that do
@@ -265,44 +232,90 @@ static inline double back_elastic(const gd_model *m, const gd_pkin *q, int j, do
   return m->load_dependent ? q->fb_el[j] : q->kb[j] * dj;
 }
 
-/* Mesh force Σ F_j with the current modes; *f_flank: the working-flank part; load (may be
- * NULL): the working pairs' forces (0 when unloaded), for friction. */
-static double pairs_force(const gd_model *m, const gd_pkin *q, double *f_flank, double *load) {
+/* Pair loads for friction: the working pairs' forces and the back pairs' compressive
+ * loads (−F_j), N, 0 where a pair is unloaded or pulled (damping); any_w, any_b: some pair
+ * of that flank pushes. */
+typedef struct {
+  double w[GD_MODEL_MAX_SLOTS], b[GD_MODEL_MAX_SLOTS];
+  int any_w, any_b;
+} gd_pair_loads;
+
+/* Mesh force Σ F_j with the current modes; load (may be NULL): the pair loads, for
+ * friction. */
+static double pairs_force(const gd_model *m, const gd_pkin *q, gd_pair_loads *load) {
   const gd_pairs *pp = m->pairs;
   double fw = 0.0, fb = 0.0;
+  if (load != NULL) {
+    load->any_w = 0;
+    load->any_b = 0;
+  }
   for (int j = 0; j < pp->n; ++j) {
     const unsigned bit = 1u << j;
-    double fj = 0.0;
+    double fj = 0.0, fbj = 0.0;
     if ((pp->on_w & bit) && q->kw[j] > 0.0) {
       fj = work_elastic(m, q, j, q->x + q->ew[j]) + pair_c(m, q->kw[j], q->kw_sum) * q->xdot;
       fw += fj;
     }
-    if (load != NULL) {
-      load[j] = fj;
-    }
     if ((pp->on_b & bit) && q->kb[j] > 0.0) {
-      fb += -back_elastic(m, q, j, -(q->x + m->backlash + q->eb[j])) +
+      fbj = -back_elastic(m, q, j, -(q->x + m->backlash + q->eb[j])) +
             pair_c(m, q->kb[j], q->kb_sum) * q->xdot;
+      fb += fbj;
+    }
+    if (load != NULL) {
+      load->w[j] = fj > 0.0 ? fj : 0.0;
+      load->b[j] = fbj < 0.0 ? -fbj : 0.0;
+      load->any_w |= fj > 0.0;
+      load->any_b |= fbj < 0.0;
     }
   }
-  *f_flank = fw;
   return fw + fb;
+}
+
+/* Friction of every pushing pair from its own load: working slot j is the friction's pair j
+ * (both count ages from frac(p)); back slot j (back age v + j) sits where the working pair
+ * of age ε − v − j would (docs/theory.md "Friction on the back flank"), i.e. it is pair
+ * ⌊ε − v⌋ − j of the working configuration at phase frac(ε − v), and its friction is that
+ * pair's at the same load, moments with the same signs. */
+static void pairs_friction(const gd_model *m, const gd_pkin *q, const gd_pair_loads *load,
+                           gd_friction_eval_result *fr) {
+  const gd_pairs *pp = m->pairs;
+  fr->moment1 = 0.0;
+  fr->moment2 = 0.0;
+  fr->power = 0.0;
+  fr->pairs = 0;
+  if (load->any_w) {
+    gd_friction_eval_loads(m->friction, q->pk, m->speed, load->w, pp->n, fr);
+  }
+  if (load->any_b) {
+    const double a0 = pp->eps - q->v;
+    const double n0 = floor(a0);
+    double lm[GD_MODEL_MAX_SLOTS] = {0.0};
+    for (int j = 0; j < pp->n; ++j) {
+      const int i = (int)n0 - j;
+      if (i >= 0) {
+        lm[i] = load->b[j];
+      }
+    }
+    gd_friction_eval_result fb;
+    gd_friction_eval_loads(m->friction, a0 - n0, m->speed, lm, pp->n, &fb);
+    fr->moment1 += fb.moment1;
+    fr->moment2 += fb.moment2;
+    fr->power += fb.power;
+    fr->pairs += fb.pairs;
+  }
 }
 
 static int pairs_rhs(double t, const double *y, double *dydt, void *ctx) {
   const gd_model *m = ctx;
   gd_pkin q;
   pairs_kin(m, t, y, GD_PKIN_RHS, &q);
-  double f_flank = 0.0;
-  double load[GD_MODEL_MAX_SLOTS];
-  const double f = pairs_force(m, &q, &f_flank, m->friction != NULL ? load : NULL);
+  gd_pair_loads load;
+  const double f = pairs_force(m, &q, m->friction != NULL ? &load : NULL);
   dydt[0] = y[2];
   dydt[1] = y[3];
-  /* Friction of every working pair from its own load (slot j is the friction's pair j:
-   * both count ages from frac(p)); back-flank friction is not modelled. */
   gd_friction_eval_result fr = {0.0, 0.0, 0.0, 0};
-  if (m->friction != NULL && f_flank > 0.0) {
-    gd_friction_eval_loads(m->friction, q.pk, m->speed, load, m->pairs->n, &fr);
+  if (m->friction != NULL) {
+    pairs_friction(m, &q, &load, &fr);
   }
   gd_model_accelerations(m, f, m->friction != NULL, fr.moment1, fr.moment2, dydt);
   return 0;
@@ -440,7 +453,6 @@ gd_contact gd_pairs_contact(const gd_model *m) {
 void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs *obs) {
   gd_pkin q;
   pairs_kin(m, t, y, GD_PKIN_OBS, &q);
-  double f_flank = 0.0;
   obs->time = t;
   obs->mesh_phase = q.phase;
   obs->deflection = q.x;
@@ -449,8 +461,8 @@ void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->dte = q.x - q.te;
   obs->stiffness = q.kw_sum;
   obs->contact = summary(m->pairs, &q);
-  double load[GD_MODEL_MAX_SLOTS];
-  obs->force = pairs_force(m, &q, &f_flank, load);
+  gd_pair_loads load;
+  obs->force = pairs_force(m, &q, &load);
   if (m->load_dependent) {
     /* the secant stiffness of every working pair at its current deflection */
     obs->stiffness = 0.0;
@@ -462,9 +474,9 @@ void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->friction_moment1 = 0.0;
   obs->friction_moment2 = 0.0;
   obs->friction_power = 0.0;
-  if (m->friction != NULL && f_flank > 0.0) {
+  if (m->friction != NULL) {
     gd_friction_eval_result fr;
-    gd_friction_eval_loads(m->friction, q.pk, m->speed, load, m->pairs->n, &fr);
+    pairs_friction(m, &q, &load, &fr);
     obs->friction_moment1 = fr.moment1;
     obs->friction_moment2 = fr.moment2;
     obs->friction_power = fr.power;
@@ -579,7 +591,7 @@ gd_status gd_pairs_create(gd_model *m, gd_error *err) {
   m->pairs = pp;
   pp->n = n;
   pp->eps = eps;
-  pp->delta = back_offset(m->pair);
+  pp->delta = m->back_offset;
   pp->pair_model = gd_stiffness_pair_stiffness(m->stiffness, 0.5 * eps) >= 0.0;
   pp->linear = gd_stiffness_linear_between_breakpoints(m->stiffness);
   const char *who[2] = {"pinion", "gear"};

@@ -1,0 +1,41 @@
+/* Back-flank phasing of a pair: where on the mirror line of action each pinion tooth's back
+ * flank is when its working flank is at a given mesh phase (docs/theory.md "Per-pair
+ * contact"). Used by the per-pair mesh (back-flank stiffness of each pair) and by friction
+ * on the back flank (contact positions) of both contact models.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <math.h>
+
+#include "geometry/pair_impl.h"
+
+static const double GD_PI = 3.14159265358979323846;
+
+/* Pinion tooth ν passes the pitch point on the working line at age a_P (the path from the
+ * start of active profile to the pitch point, in base pitches) and, after turning by its
+ * thickness on the operating pitch circle s_w1 / r_w1, on the back line at back age ε − a_P,
+ * so b = a + δ with δ = ε − 2 a_P − s_w1 / p_w. s_w1 is the generated thickness minus half
+ * of the backlash not already given by the centre distance (both gears thinned alike). */
+double gd_pair_back_offset(const gd_pair *pair) {
+  const gd_pair_geom *g = &pair->geom;
+  const gd_pair_params *pp = &pair->params;
+  const double aw = g->operating_pressure_angle;
+  const double alpha = pp->pressure_angle;
+  const double rb1 = g->gear[GD_PINION].base_radius;
+  const double rb2 = g->gear[GD_GEAR].base_radius;
+  const double ra2 = g->gear[GD_GEAR].tip_radius;
+  const double line = g->center_distance * sin(aw);
+  const double s_sap = line - sqrt(ra2 * ra2 - rb2 * rb2);
+  const double a_p = (rb1 * tan(aw) - s_sap) / g->base_pitch;
+  double sw[2];
+  for (int i = 0; i < 2; ++i) {
+    const double z = (double)pp->gear[i].teeth;
+    const double rw = g->gear[i].operating_pitch_radius;
+    sw[i] = rw * ((GD_PI + 4.0 * pp->gear[i].profile_shift * tan(alpha)) / z +
+                  2.0 * (gd_involute(alpha) - gd_involute(aw)));
+  }
+  const double pw =
+      2.0 * GD_PI * g->gear[GD_PINION].operating_pitch_radius / (double)pp->gear[GD_PINION].teeth;
+  const double j_geom = pw - sw[0] - sw[1]; /* circumferential, on the operating circle */
+  const double j_t = pp->backlash / cos(aw);
+  const double s1 = sw[0] - 0.5 * (j_t - j_geom);
+  return g->contact_ratio - 2.0 * a_p - s1 / pw;
+}
