@@ -223,6 +223,13 @@ double gd_tip_relief_amount(double amount, double length, gd_relief_shape shape,
  *  concurrent solves on the same mesh. */
 gd_status gd_mesh_set_mods(gd_mesh *mesh, const gd_mesh_mods *mods, gd_error *err);
 
+/** Tip-relief part of the separation of the pair of age `age` (mesh cycles since it entered
+ *  contact; its contact point is l1 = T1 → start of active profile + age · p_b): C_1 at
+ *  the pinion tip distance plus C_2 at the gear's, m (0 without relief). Pure. */
+double gd_mesh_relief_separation(const gd_mesh *mesh, double age);
+/** 1 if a tip relief is set on either gear. */
+int gd_mesh_has_relief(const gd_mesh *mesh);
+
 /** Separations e_j (m) of the pairs in contact at mesh position (cycle, phase): `cycle` is
  *  the number of pinion teeth that entered contact before the newest one (pinion tooth
  *  cycle mod z1 meets gear tooth cycle mod z2 at position cycle + 0 — the pair entering at

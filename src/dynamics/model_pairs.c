@@ -77,6 +77,23 @@ static int count_geo(const gd_pairs *pp, double u) {
   return n;
 }
 
+/* Tip-relief gaps (linear pair law with a relieved potential_energy mesh, pp->relief): the
+ * spring of a working pair of age a is compressed by x + e_j − g(a), g the gap its reliefs
+ * leave at its contact point (gd_stiffness_pair_relief; κ_j is the secant of that
+ * compression, so at the static deflection the pairs carry the load sharing's loads), and a
+ * back pair of back age b, at the mirrored position ε − b, opens by g(ε − b): the tooth's
+ * back flank is relieved alike (symmetric teeth). The load-dependent pair relations already
+ * hold the gaps (they pass through the relieved load shares at the mesh deflection). */
+static void add_relief(const gd_model *m, double pk, double nw, double nb, double *ew,
+                       double *eb) {
+  const gd_pairs *pp = m->pairs;
+  const double u = pk - nw, v = pk + pp->delta - nb;
+  for (int j = 0; j < pp->n; ++j) {
+    ew[j] -= gd_stiffness_pair_relief(m->stiffness, u + (double)j);
+    eb[j] += gd_stiffness_pair_relief(m->stiffness, pp->eps - (v + (double)j));
+  }
+}
+
 /* Slot stiffnesses at the (windowed) phase pk with slot bases nw, nb; the back slots only
  * if `back` (kb is then left alone). A pair-resolving model serves all slots of a flank
  * with one table lookup (their ages share the fractional part). uw, ub (NULL: not needed):
@@ -166,6 +183,9 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
       q->ew[j] = pair_error(pp, q->nw - (double)j, 0);
       q->eb[j] = pair_error(pp, q->nb - (double)j, 1);
     }
+  }
+  if (pp->relief) {
+    add_relief(m, q->pk, q->nw, q->nb, q->ew, q->eb);
   }
   if (pp->seg && pp->linear) {
     const double dp = q->pk - pp->pa;
@@ -339,6 +359,9 @@ static void pairs_kin_light(const gd_model *m, double t, const double *y, gd_pki
       q->ew[j] = pp->e_w[j];
       q->eb[j] = pp->e_b[j];
     }
+    if (pp->relief) {
+      add_relief(m, model_window_phase(m, q->phase), pp->nw, pp->nb, q->ew, q->eb);
+    }
     return;
   }
   const double pk = model_window_phase(m, q->phase);
@@ -346,6 +369,9 @@ static void pairs_kin_light(const gd_model *m, double t, const double *y, gd_pki
   for (int j = 0; j < pp->n; ++j) {
     q->ew[j] = pair_error(pp, nw - (double)j, 0);
     q->eb[j] = pair_error(pp, nb - (double)j, 1);
+  }
+  if (pp->relief) {
+    add_relief(m, pk, nw, nb, q->ew, q->eb);
   }
 }
 
@@ -594,6 +620,7 @@ gd_status gd_pairs_create(gd_model *m, gd_error *err) {
   pp->delta = m->back_offset;
   pp->pair_model = gd_stiffness_pair_stiffness(m->stiffness, 0.5 * eps) >= 0.0;
   pp->linear = gd_stiffness_linear_between_breakpoints(m->stiffness);
+  pp->relief = pp->pair_model && gd_stiffness_has_relief(m->stiffness) && !m->load_dependent;
   const char *who[2] = {"pinion", "gear"};
   for (int i = 0; i < 2; ++i) {
     pp->z[i] = par->gear[i].teeth;

@@ -73,7 +73,9 @@ static const gd_choice relief_shapes[] = {
            mods.gear[idx].tip_relief,                                                        \
            "Tip relief C_a of the " who ": material removed at the tip, along the flank "     \
            "normal (0 = none). Enters the load sharing of the potential_energy model and "   \
-           "of `geardyn stiffness` (docs/stiffness.md, Flank modifications)."),              \
+           "of `geardyn stiffness` (docs/stiffness.md, Flank modifications) and, with "      \
+           "`contact.model: per_pair`, the contact gap of each pair (both flanks relieved "  \
+           "alike; docs/theory.md, Per-pair contact)."),                                    \
       REAL(sec ".tip_relief_length_mm", "mm", GD_MM_TO_M, "0.0", I, 0, 0, N,                 \
            mods.gear[idx].tip_relief_length,                                                 \
            "Length L_Ca of the tip relief along the line of action, from the tip inwards; 0 " \

@@ -137,6 +137,22 @@ gd_status gd_mesh_set_mods(gd_mesh *mesh, const gd_mesh_mods *mods, gd_error *er
 }
 
 /* (c − j) mod z in [0, z). */
+double gd_mesh_relief_separation(const gd_mesh *mesh, double age) {
+  const double l1 = mesh->l_sap1 + age * mesh->pb; /* = gd_mesh_l1 of (frac(age), ⌊age⌋) */
+  const double l2 = mesh->t1t2 - l1;
+  const double d[2] = {mesh->l_tip[GD_PINION] - l1, mesh->l_tip[GD_GEAR] - l2};
+  double e = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const gd_mesh_flank *f = &mesh->mods[i];
+    e += gd_tip_relief_amount(f->tip_relief, f->tip_relief_length, f->shape, fmax(0.0, d[i]));
+  }
+  return e;
+}
+
+int gd_mesh_has_relief(const gd_mesh *mesh) {
+  return mesh->mods[GD_PINION].tip_relief > 0.0 || mesh->mods[GD_GEAR].tip_relief > 0.0;
+}
+
 static long tooth_of(long c, int j, int z) {
   const long r = (c - (long)j) % (long)z;
   return r < 0 ? r + (long)z : r;
@@ -154,14 +170,10 @@ int gd_mesh_separations(const gd_mesh *mesh, long cycle, double phase, double *e
   const gd_pair_params *pp = gd_pair_get_params(mesh->pair);
   int n = 0;
   for (int j = 0; j < GD_MESH_MAX_PAIRS && p + (double)j < mesh->eps; ++j, ++n) {
-    const double l1 = gd_mesh_l1(mesh, p, j);
-    const double l2 = mesh->t1t2 - l1;
-    const double d[2] = {mesh->l_tip[GD_PINION] - l1, mesh->l_tip[GD_GEAR] - l2};
-    double ej = 0.0;
+    double ej = gd_mesh_relief_separation(mesh, p + (double)j);
     for (int i = 0; i < 2; ++i) {
       const gd_mesh_flank *f = &mesh->mods[i];
       const long k = tooth_of(c, j, pp->gear[i].teeth);
-      ej += gd_tip_relief_amount(f->tip_relief, f->tip_relief_length, f->shape, fmax(0.0, d[i]));
       if (f->n_pitch_errors > 0) {
         ej += f->pitch_errors[k];
       }

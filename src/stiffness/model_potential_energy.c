@@ -112,6 +112,9 @@ typedef struct {
   double *ld_tc;
   double *ld_tauc;
   unsigned char *lin; /**< n_node flags: segment s is a jump (straight) */
+  /* The mesh with the tip reliefs only (NULL: none), kept for the pairs' relief separations
+   * (pe_pair_relief: the per-pair dynamic contact closes each pair's own gap). */
+  gd_mesh *relief;
 } pe_state;
 
 static void pe_free(void *state) {
@@ -131,6 +134,7 @@ static void pe_free(void *state) {
   free(st->ld_tc);
   free(st->ld_tauc);
   free(st->lin);
+  gd_mesh_destroy(&st->relief);
   free(st);
 }
 
@@ -543,9 +547,42 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_
   return rc;
 }
 
+/* Keeps a mesh with the tip reliefs of mods (pitch errors left out: the dynamic model has its
+ * own) for pe_pair_relief; none without a relief. */
+static gd_status pe_keep_relief(pe_state *st, const gd_pair *pair, const gd_mesh_mods *mods,
+                                gd_error *err) {
+  if (mods == NULL || !(mods->gear[GD_PINION].tip_relief > 0.0 ||
+                        mods->gear[GD_GEAR].tip_relief > 0.0)) {
+    return GD_OK;
+  }
+  gd_mesh_mods relief = *mods;
+  for (int w = 0; w < 2; ++w) {
+    relief.gear[w].pitch_errors = NULL;
+    relief.gear[w].n_pitch_errors = 0;
+  }
+  gd_status rc = gd_mesh_create(pair, NULL, &st->relief, err);
+  if (rc == GD_OK) {
+    rc = gd_mesh_set_mods(st->relief, &relief, err);
+  }
+  return rc;
+}
+
+/* Relief separation of the pair of age a (0 outside [0, ε_α) or without relief), m. */
+static double pe_pair_relief(const void *state, double a) {
+  const pe_state *st = state;
+  if (st->relief == NULL || !(a >= 0.0) || !(a < st->eps)) {
+    return 0.0;
+  }
+  return gd_mesh_relief_separation(st->relief, a);
+}
+
 static gd_status pe_create(gd_stiffness *s, const gd_pair *pair, const gd_stiffness_params *params,
                            gd_error *err) {
   gd_status rc = pe_build(s, pair, params->mods, params->torque, GD_PE_PHASES, err);
+  if (rc == GD_OK) {
+    rc = pe_keep_relief(s->state, pair, params->mods, err);
+    s->has_relief = ((const pe_state *)s->state)->relief != NULL;
+  }
   if (rc == GD_OK && params->load_dependent) {
     rc = ld_build(s->state, pair, params, GD_PE_PHASES, err);
     if (rc != GD_OK) {
@@ -755,6 +792,7 @@ const gd_stiffness_type gd_stiffness_type_potential_energy = {
     .pair_stiffness = pe_pair,
     .load_force = pe_load_force,
     .pairs_eval = pe_pairs_eval,
+    .pair_relief = pe_pair_relief,
 };
 
 /* ---- Tables over a torque grid ------------------------------------------------------- */

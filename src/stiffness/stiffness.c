@@ -107,6 +107,12 @@ double gd_stiffness_pair_stiffness(const gd_stiffness *s, double age) {
   return s->type->pair_stiffness(s->state, age);
 }
 
+double gd_stiffness_pair_relief(const gd_stiffness *s, double age) {
+  return s->has_relief ? s->type->pair_relief(s->state, age) : 0.0;
+}
+
+int gd_stiffness_has_relief(const gd_stiffness *s) { return s->has_relief; }
+
 void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n, const double *u,
                              double *kappa, double *force) {
   if (s->type->pairs_eval != NULL) {

@@ -21,6 +21,7 @@ struct gd_stiffness {
   const double *breakpoints; /**< sorted phases in [0, 1), owned by state */
   size_t n_breakpoints;
   int load_dependent;        /**< 1 if type->load_force gives F(p, x) (set by create) */
+  int has_relief;            /**< 1 if type->pair_relief gives tip-relief gaps (set by create) */
 };
 
 /** Method table of one model. eval and pairs_in_contact receive a phase already wrapped
@@ -47,12 +48,22 @@ struct gd_stiffness_type {
    *  (gd_stiffness_pairs_eval). */
   void (*pairs_eval)(const void *state, double age0, int n, const double *u, double *kappa,
                      double *force);
+  /** Optional (with pair_stiffness): the gap of the pair of age `age` from the tip reliefs,
+   *  m (gd_stiffness_pair_relief). */
+  double (*pair_relief)(const void *state, double age);
 };
 
 /** Stiffness of one tooth pair that entered contact `age` mesh cycles ago, N/m, or −1 if the
  *  model does not resolve single pairs. Used by the friction model for the load share of
  *  each pair (src/dynamics/friction.c). */
 double gd_stiffness_pair_stiffness(const gd_stiffness *s, double age);
+
+/** Gap of the tooth pair of age `age` (mesh cycles since it entered contact) from the tip
+ *  reliefs, m: the pair's spring is compressed by the mesh deflection minus this (κ_j is the
+ *  secant of that compression, docs/stiffness.md); 0 outside [0, ε_α), without relief or
+ *  for a model without pairs. gd_stiffness_has_relief says whether it can be non-zero. */
+double gd_stiffness_pair_relief(const gd_stiffness *s, double age);
+int gd_stiffness_has_relief(const gd_stiffness *s);
 
 /** The tooth pairs of ages age0 + j, j = 0…n−1 (pairs of one flank at one phase: they share
  *  frac(age0)), with one table lookup. kappa[j] = κ(age0 + j), N/m, at the configured load

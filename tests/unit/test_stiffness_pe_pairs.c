@@ -117,10 +117,79 @@ static void test_per_pair_model(void **state) {
   gd_pair_destroy(&pair);
 }
 
+/* Per-pair contact with tip relief (no load dependence): each pair's spring is compressed by
+ * the mesh deflection minus its relief gap, so at the static deflection x = F / k(p) the
+ * pairs carry the loads of the load sharing (gd_mesh_solve with the same reliefs) and add
+ * up to F: at the table nodes to 1e-9 (κ_j and k are exact there), off the nodes to 1e-6 (the
+ * separate interpolation of κ_j and k; measured 1.1e-9). Without the gaps (before
+ * they entered the per-pair law) the relieved pairs were compressed by the full x, carried
+ * more than their share and the test failed. */
+#define RELIEF_UM 10.0
+
+static void test_relief_static_load(void **state) {
+  (void)state;
+  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
+  gd_error err = {0};
+  gd_mesh_mods mods = {0};
+  mods.gear[GD_PINION].tip_relief = RELIEF_UM * 1e-6;
+  mods.gear[GD_GEAR].tip_relief = RELIEF_UM * 1e-6;
+  gd_stiffness_params sp = {.model = "potential_energy", .torque = 500.0, .mods = &mods};
+  gd_stiffness *s = NULL;
+  assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_OK);
+  gd_model_params mp = {.torque = 500.0, .contact_model = GD_CONTACT_MODEL_PER_PAIR};
+  gd_model *m = NULL;
+  assert_int_equal(gd_model_create(pair, s, &mp, &m, &err), GD_OK);
+  gd_mesh *mesh = NULL;
+  assert_int_equal(gd_mesh_create(pair, NULL, &mesh, &err), GD_OK);
+  assert_int_equal(gd_mesh_set_mods(mesh, &mods, &err), GD_OK);
+  const gd_pair_geom *g = gd_pair_get_geom(pair);
+  const double rb1 = g->gear[GD_PINION].base_radius;
+  const double force = 500.0 / rb1;
+  const double f_eps = g->contact_ratio - floor(g->contact_ratio);
+  double worst_node = 0.0, worst_off = 0.0;
+  for (int i = 0; i < 2 * PE_TABLE_PHASES; ++i) {
+    const int node = i % 2 == 0;
+    const double p = node ? (double)(i / 2) / PE_TABLE_PHASES
+                          : fmod(0.5 + (double)i * 0.6180339887498949, 1.0);
+    if (fabs(p - f_eps) < 1e-6 || p < 1e-6) {
+      continue; /* the jumps of k */
+    }
+    assert_int_equal(gd_model_set_operating_point(m, 100.0, p), GD_OK);
+    double y[GD_MODEL_DIM] = {force / gd_stiffness_eval(s, p) / rb1, 0.0, 0.0, 0.0};
+    gd_model_sync_contact(m, 0.0, y);
+    gd_model_obs o;
+    gd_model_observe(m, 0.0, y, &o);
+    const double dev = fabs(o.force - force) / force;
+    if (node) {
+      worst_node = fmax(worst_node, dev);
+      gd_mesh_state ms;
+      assert_int_equal(gd_mesh_solve_at(mesh, 0, p, force, &ms, &err), GD_OK);
+      gd_pair_obs po[16];
+      const size_t n = gd_model_observe_pairs(m, 0.0, y, po, 16);
+      for (size_t j = 0; j < n; ++j) {
+        if (!po[j].back && po[j].slot < ms.n_pairs) {
+          assert_true(fabs(po[j].force - ms.load[po[j].slot]) <= 1e-9 * force);
+        }
+      }
+    } else {
+      worst_off = fmax(worst_off, dev);
+    }
+  }
+  print_message("relief %g um: static per-pair force vs F: %.2e at nodes, %.2e off nodes\n",
+                RELIEF_UM, worst_node, worst_off);
+  assert_true(worst_node <= 1e-9);
+  assert_true(worst_off <= 1e-6);
+  gd_mesh_destroy(&mesh);
+  gd_model_destroy(&m);
+  gd_stiffness_destroy(&s);
+  gd_pair_destroy(&pair);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_sum_and_shares),
       cmocka_unit_test(test_per_pair_model),
+      cmocka_unit_test(test_relief_static_load),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
