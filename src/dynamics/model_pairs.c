@@ -156,6 +156,30 @@ typedef struct {
   double fw_el[GD_MODEL_MAX_SLOTS], fb_el[GD_MODEL_MAX_SLOTS];
 } gd_pkin;
 
+/* Slot bases nw, nb and the slots' errors at q->pk: from the segment (gd_pairs_set_window)
+ * or, outside one, from the phase; plus the relief gaps. */
+static void slot_errors(const gd_model *m, gd_pkin *q) {
+  const gd_pairs *pp = m->pairs;
+  if (pp->seg) {
+    q->nw = pp->nw;
+    q->nb = pp->nb;
+    for (int j = 0; j < pp->n; ++j) {
+      q->ew[j] = pp->e_w[j];
+      q->eb[j] = pp->e_b[j];
+    }
+  } else {
+    q->nw = floor(q->pk);
+    q->nb = floor(q->pk + pp->delta);
+    for (int j = 0; j < pp->n; ++j) {
+      q->ew[j] = pair_error(pp, q->nw - (double)j, 0);
+      q->eb[j] = pair_error(pp, q->nb - (double)j, 1);
+    }
+  }
+  if (pp->relief) {
+    add_relief(m, q->pk, q->nw, q->nb, q->ew, q->eb);
+  }
+}
+
 /* What pairs_kin evaluates: the right-hand side needs the back slots only while a back pair
  * is loaded and the load-dependent forces only of the loaded pairs; the mesh observer also
  * the working pairs' forces at any positive deflection (their secant stiffness); the pair
@@ -169,24 +193,7 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
   const int back = all || pp->on_b != 0;
   gd_model_common_kin(m, t, y, &q->phase, &q->te, &q->x, &q->xdot);
   q->pk = model_window_phase(m, q->phase);
-  if (pp->seg) {
-    q->nw = pp->nw;
-    q->nb = pp->nb;
-    for (int j = 0; j < n; ++j) {
-      q->ew[j] = pp->e_w[j];
-      q->eb[j] = pp->e_b[j];
-    }
-  } else {
-    q->nw = floor(q->pk);
-    q->nb = floor(q->pk + pp->delta);
-    for (int j = 0; j < n; ++j) {
-      q->ew[j] = pair_error(pp, q->nw - (double)j, 0);
-      q->eb[j] = pair_error(pp, q->nb - (double)j, 1);
-    }
-  }
-  if (pp->relief) {
-    add_relief(m, q->pk, q->nw, q->nb, q->ew, q->eb);
-  }
+  slot_errors(m, q);
   if (pp->seg && pp->linear) {
     const double dp = q->pk - pp->pa;
     for (int j = 0; j < n; ++j) {
@@ -352,27 +359,9 @@ static void pairs_g(const gd_model *m, const gd_pkin *q, double *g) {
 
 /* Events need only x and the errors, not the stiffness. */
 static void pairs_kin_light(const gd_model *m, double t, const double *y, gd_pkin *q) {
-  const gd_pairs *pp = m->pairs;
   gd_model_common_kin(m, t, y, &q->phase, &q->te, &q->x, &q->xdot);
-  if (pp->seg) {
-    for (int j = 0; j < pp->n; ++j) {
-      q->ew[j] = pp->e_w[j];
-      q->eb[j] = pp->e_b[j];
-    }
-    if (pp->relief) {
-      add_relief(m, model_window_phase(m, q->phase), pp->nw, pp->nb, q->ew, q->eb);
-    }
-    return;
-  }
-  const double pk = model_window_phase(m, q->phase);
-  const double nw = floor(pk), nb = floor(pk + pp->delta);
-  for (int j = 0; j < pp->n; ++j) {
-    q->ew[j] = pair_error(pp, nw - (double)j, 0);
-    q->eb[j] = pair_error(pp, nb - (double)j, 1);
-  }
-  if (pp->relief) {
-    add_relief(m, pk, nw, nb, q->ew, q->eb);
-  }
+  q->pk = model_window_phase(m, q->phase);
+  slot_errors(m, q);
 }
 
 static int pairs_events(double t, const double *y, double *g, void *ctx) {
