@@ -265,7 +265,7 @@ expect 1 "--set" "damping.ratio" -- stiffness base.yaml --set damping.ratio=-0.1
 expect 1 "--set" "pair.face_width_mm" -- stiffness base.yaml --set pair.face_width_mm=wide
 expect 1 "--set" "pinion.teeth" -- stiffness base.yaml --set pinion.teeth=4
 expect 1 "--set" "KEY=VALUE" -- stiffness base.yaml --set pinion.teeth
-expect 1 "--set" "empty KEY" -- stiffness base.yaml --set =5
+expect 1 "--set =5" "KEY=VALUE" -- stiffness base.yaml --set =5
 expect 1 "--set" -- stiffness base.yaml --set
 # the demo validates both of its cases before it writes anything
 expect 1 "--set" "gear.teeth" -- demo --set gear.teeth=-7

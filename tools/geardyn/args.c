@@ -61,6 +61,20 @@ static const cli_option *find_option(const char *word, size_t len) {
   return NULL;
 }
 
+/** The option a command-line word names ("--out", "-q", "--set=K=V"; NULL if none) and, in
+ *  *eq, the '=' of a "--opt=value" word (NULL if none). */
+static const cli_option *word_option(const char *w, const char **eq) {
+  *eq = strncmp(w, "--", 2) == 0 ? strchr(w, '=') : NULL;
+  return find_option(w, *eq != NULL ? (size_t)(*eq - w) : strlen(w));
+}
+
+/** True if w names an option: then it is not the value of the option before it
+ *  ("--set --out DIR" lacks the --set value). */
+static int is_option_word(const char *w) {
+  const char *eq = NULL;
+  return word_option(w, &eq) != NULL;
+}
+
 static int usage_error(const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 1, 2)))
@@ -76,33 +90,6 @@ static int usage_error(const char *fmt, ...) {
   fprintf(stderr, " (try 'geardyn help')\n");
   va_end(ap);
   return GD_EXIT_INPUT;
-}
-
-/** --set: KEY=VALUE with a non-empty dotted key made of letters, digits, '_' and '.'. */
-static int check_set(const char *kv) {
-  const char *eq = strchr(kv, '=');
-  if (eq == NULL) {
-    return usage_error("bad --set '%s': expected KEY=VALUE, e.g. --set pinion.teeth=30", kv);
-  }
-  if (eq == kv) {
-    return usage_error("bad --set '%s': empty KEY before '='", kv);
-  }
-  for (const char *p = kv; p < eq; ++p) {
-    const char ch = *p;
-    const int ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
-                   (ch >= '0' && ch <= '9') || ch == '_' || ch == '.';
-    if (!ok) {
-      return usage_error("bad --set '%s': KEY may contain only letters, digits, '_' and '.'", kv);
-    }
-  }
-  int empty_part = kv[0] == '.' || eq[-1] == '.';
-  for (const char *p = kv; p + 1 < eq; ++p) {
-    empty_part = empty_part || (p[0] == '.' && p[1] == '.');
-  }
-  if (empty_part) {
-    return usage_error("bad --set '%s': empty part in the dotted KEY", kv);
-  }
-  return GD_EXIT_OK;
 }
 
 static int parse_speed(const char *s, double *out) {
@@ -163,14 +150,10 @@ static int apply_option(const cli_option *o, const char *value, cli_args *a) {
   }
   a->seen |= o->bit;
   switch (o->bit) {
-  case CLI_OPT_SET: {
-    const int rc = check_set(value);
-    if (rc != GD_EXIT_OK) {
-      return rc;
-    }
+  case CLI_OPT_SET:
+    /* checked where it is applied, with the input (gd_config_load via cli_case_load) */
     a->sets[a->n_sets++] = value;
     return GD_EXIT_OK;
-  }
   case CLI_OPT_OUT:
     if (value[0] == '\0') {
       return usage_error("--out: expected a folder name, got '%s'", value);
@@ -220,9 +203,8 @@ int cli_args_parse(int argc, char **argv, cli_args *a) {
       options_done = 1;
       continue;
     }
-    const char *eq = strncmp(w, "--", 2) == 0 ? strchr(w, '=') : NULL;
-    const size_t len = eq != NULL ? (size_t)(eq - w) : strlen(w);
-    const cli_option *o = find_option(w, len);
+    const char *eq = NULL;
+    const cli_option *o = word_option(w, &eq);
     if (o == NULL) {
       return usage_error("unknown option '%s'", w);
     }
@@ -230,7 +212,7 @@ int cli_args_parse(int argc, char **argv, cli_args *a) {
     if (o->takes_value) {
       if (eq != NULL) {
         value = eq + 1;
-      } else if (i + 1 < argc) {
+      } else if (i + 1 < argc && !is_option_word(argv[i + 1])) {
         value = argv[++i];
       } else {
         return usage_error("option '%s' needs a value", o->long_name);

@@ -1,7 +1,6 @@
 /* geardyn CLI — one validated case: config → pair → stiffness → model.
  * All of it is built before any output folder is opened, so bad input never creates files.
  * SPDX-License-Identifier: GPL-3.0-or-later */
-#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -49,16 +48,6 @@ int cli_case_load(cli_case *c, const char *file, const char *const *pre, size_t 
   memset(c, 0, sizeof *c);
   gd_error err;
   gd_error_clear(&err);
-  if (file != NULL) {
-    /* a missing or unreadable input is bad input (exit 1), said in the user's words */
-    FILE *f = fopen(file, "r");
-    if (f == NULL) {
-      cli_errorf("%s: cannot read the input file: %s", file, strerror(errno));
-      return GD_EXIT_INPUT;
-    }
-    fclose(f);
-  }
-
   const size_t n = n_pre + n_sets;
   const char **all = calloc(n > 0 ? n : 1u, sizeof *all);
   if (all == NULL) {
@@ -71,6 +60,8 @@ int cli_case_load(cli_case *c, const char *file, const char *const *pre, size_t 
   for (size_t i = 0; i < n_sets; ++i) {
     all[n_pre + i] = sets[i];
   }
+  /* the one check of the input text: file, --set overrides, keys and values, table file
+   * (a missing or unreadable input file is bad input, exit 1: cli_exit_code_input) */
   const gd_status st = gd_config_load(file, all, n, &c->cfg, &err);
   free((void *)all);
   if (st != GD_OK) {
