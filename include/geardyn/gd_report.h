@@ -61,6 +61,12 @@ gd_status gd_write_root_stress_csv(const char *path, const gd_track_point *pts, 
 gd_status gd_write_ste_revolution_csv(const char *path, const gd_mesh_state *states,
                                       size_t n_cycles, size_t per_cycle, int z1, gd_error *err);
 
+/** spectrum.csv: mesh_order,frequency_Hz,dte_amplitude_um — n_bins amplitudes amp (m) of
+ *  gd_spectrum over a record of record_cycles mesh cycles (bin j is mesh order
+ *  j / record_cycles); mesh_frequency in Hz. */
+gd_status gd_write_spectrum_csv(const char *path, const double *amp, size_t n_bins,
+                                unsigned record_cycles, double mesh_frequency, gd_error *err);
+
 /** Streaming writer of time.csv: time_s,mesh_phase,deflection_um,dte_um,te_um,force_N,
  *  stiffness_N_per_m,contact (contact: flank | loss | back). */
 typedef struct gd_timecsv gd_timecsv;
@@ -83,6 +89,27 @@ gd_status gd_timecsv_close(gd_timecsv **w, gd_error *err);
  *  values and the dynamic model's derived values (keys in docs/output.md). */
 char *gd_info_json(const gd_config *cfg, const gd_pair *pair, const gd_iso6336 *iso,
                    const gd_model *model);
+
+/** info.json: the gd_info_json document, written atomically. */
+gd_status gd_write_info_json(const char *path, const gd_config *cfg, const gd_pair *pair,
+                             const gd_iso6336 *iso, const gd_model *model, gd_error *err);
+
+/** One steady-state point as `geardyn simulate` reports it (all borrowed). */
+typedef struct {
+  const gd_point *point;
+  const gd_steady_params *steady; /**< how it was run (settle, record, samples per cycle) */
+  const double *dte_harmonics;    /**< DTE amplitude at mesh orders 1 … n_harmonics, m */
+  size_t n_harmonics;
+  double run_time_s;
+} gd_point_report;
+
+/** JSON text (malloc'd, caller frees; NULL on failure) of point.json: name, source, the
+ *  point's values in engineering units, the run's cycles, steps and time and the DTE mesh
+ *  harmonics (keys in docs/output.md). cfg and model may be NULL (null values). */
+char *gd_point_json(const gd_config *cfg, const gd_model *model, const gd_point_report *pr);
+/** point.json: the gd_point_json document, written atomically. */
+gd_status gd_write_point_json(const char *path, const gd_config *cfg, const gd_model *model,
+                              const gd_point_report *pr, gd_error *err);
 
 /** summary.json of a sweep: inputs echoed with units, derived values, jumps, peaks,
  *  hysteresis band, run time (s). */

@@ -46,4 +46,13 @@ gd_status gd_json_write_file(const char *path, const json_t *root, gd_error *err
 /** Serialized text (malloc'd; caller frees), with a trailing newline; NULL on failure. */
 char *gd_json_text(const json_t *root);
 
+/** Ends a document built with b: writes root to path (gd_json_write_file) unless root is
+ *  NULL or b failed (GD_ENOMEM "PATH: cannot build the WHAT (out of memory)"); releases
+ *  root either way. */
+gd_status gd_json_finish_file(const char *path, json_t *root, const gd_json *b, const char *what,
+                              gd_error *err);
+/** Ends a document built with b: its text (gd_json_text), NULL if root is NULL or b failed;
+ *  releases root either way. */
+char *gd_json_finish_text(json_t *root, const gd_json *b);
+
 #endif /* GD_IO_JSON_IMPL_H */

@@ -139,8 +139,9 @@ static void put_model(gd_json *b, json_t *root, const gd_model *model, const gd_
               gd_json_num(b, gd_model_main_resonance_speed(model) * GD_OUT_RPM_PER_RAD_S));
 }
 
-char *gd_info_json(const gd_config *cfg, const gd_pair *pair, const gd_iso6336 *iso,
-                   const gd_model *model) {
+/* Builds the document (allocation failures flagged in b); NULL without a usable pair. */
+static json_t *build(gd_json *b, const gd_config *cfg, const gd_pair *pair,
+                     const gd_iso6336 *iso, const gd_model *model) {
   if (pair == NULL) {
     return NULL;
   }
@@ -149,49 +150,61 @@ char *gd_info_json(const gd_config *cfg, const gd_pair *pair, const gd_iso6336 *
   if (pp == NULL || g == NULL) {
     return NULL;
   }
-  gd_json b = {0};
-  json_t *root = gd_json_object(&b);
-  gd_json_set(&b, root, "geardyn_version", gd_json_str(&b, gd_version()));
+  json_t *root = gd_json_object(b);
+  gd_json_set(b, root, "geardyn_version", gd_json_str(b, gd_version()));
   if (cfg != NULL) {
-    gd_json_set(&b, root, "name", gd_json_str(&b, cfg->name));
-    gd_json_set(&b, root, "source", gd_json_str(&b, cfg->source));
+    gd_json_set(b, root, "name", gd_json_str(b, cfg->name));
+    gd_json_set(b, root, "source", gd_json_str(b, cfg->source));
   }
-  gd_json_set(&b, root, "module_mm", gd_json_num(&b, pp->module * GD_OUT_MM_PER_M));
-  gd_json_set(&b, root, "pressure_angle_deg",
-              gd_json_num(&b, pp->pressure_angle * GD_OUT_DEG_PER_RAD));
-  gd_json_set(&b, root, "face_width_mm", gd_json_num(&b, pp->face_width * GD_OUT_MM_PER_M));
-  gd_json_set(&b, root, "backlash_mm", gd_json_num(&b, pp->backlash * GD_OUT_MM_PER_M));
-  gd_json_set(&b, root, "center_distance_mm",
-              gd_json_num(&b, g->center_distance * GD_OUT_MM_PER_M));
-  gd_json_set(&b, root, "operating_pressure_angle_deg",
-              gd_json_num(&b, g->operating_pressure_angle * GD_OUT_DEG_PER_RAD));
-  gd_json_set(&b, root, "base_pitch_mm", gd_json_num(&b, g->base_pitch * GD_OUT_MM_PER_M));
-  gd_json_set(&b, root, "path_of_contact_mm",
-              gd_json_num(&b, g->path_of_contact * GD_OUT_MM_PER_M));
-  gd_json_set(&b, root, "contact_ratio", gd_json_num(&b, g->contact_ratio));
+  gd_json_set(b, root, "module_mm", gd_json_num(b, pp->module * GD_OUT_MM_PER_M));
+  gd_json_set(b, root, "pressure_angle_deg",
+              gd_json_num(b, pp->pressure_angle * GD_OUT_DEG_PER_RAD));
+  gd_json_set(b, root, "face_width_mm", gd_json_num(b, pp->face_width * GD_OUT_MM_PER_M));
+  gd_json_set(b, root, "backlash_mm", gd_json_num(b, pp->backlash * GD_OUT_MM_PER_M));
+  gd_json_set(b, root, "center_distance_mm",
+              gd_json_num(b, g->center_distance * GD_OUT_MM_PER_M));
+  gd_json_set(b, root, "operating_pressure_angle_deg",
+              gd_json_num(b, g->operating_pressure_angle * GD_OUT_DEG_PER_RAD));
+  gd_json_set(b, root, "base_pitch_mm", gd_json_num(b, g->base_pitch * GD_OUT_MM_PER_M));
+  gd_json_set(b, root, "path_of_contact_mm",
+              gd_json_num(b, g->path_of_contact * GD_OUT_MM_PER_M));
+  gd_json_set(b, root, "contact_ratio", gd_json_num(b, g->contact_ratio));
   if (cfg != NULL) {
-    json_t *fm = gd_json_set(&b, root, "flank_modifications", gd_json_object(&b));
-    gd_json_put_flank_mods(&b, gd_json_set(&b, fm, "pinion", gd_json_object(&b)),
+    json_t *fm = gd_json_set(b, root, "flank_modifications", gd_json_object(b));
+    gd_json_put_flank_mods(b, gd_json_set(b, fm, "pinion", gd_json_object(b)),
                            &cfg->mods.gear[GD_PINION]);
-    gd_json_put_flank_mods(&b, gd_json_set(&b, fm, "gear", gd_json_object(&b)),
+    gd_json_put_flank_mods(b, gd_json_set(b, fm, "gear", gd_json_object(b)),
                            &cfg->mods.gear[GD_GEAR]);
   }
-  gd_json_set(&b, root, "gear_ratio", gd_json_num(&b, g->gear_ratio));
+  gd_json_set(b, root, "gear_ratio", gd_json_num(b, g->gear_ratio));
   double torque = NAN;
   if (model != NULL) {
     torque = gd_model_get_params(model)->torque;
   } else if (cfg != NULL) {
     torque = cfg->model.torque;
   }
-  put_gear(&b, root, "pinion", pair, pp, g, GD_PINION, torque);
-  put_gear(&b, root, "gear", pair, pp, g, GD_GEAR, torque);
-  put_checks(&b, root, pair);
-  put_iso(&b, root, iso, cfg);
+  put_gear(b, root, "pinion", pair, pp, g, GD_PINION, torque);
+  put_gear(b, root, "gear", pair, pp, g, GD_GEAR, torque);
+  put_checks(b, root, pair);
+  put_iso(b, root, iso, cfg);
   if (isfinite(torque)) {
-    gd_json_set(&b, root, "torque_Nm", gd_json_num(&b, torque));
+    gd_json_set(b, root, "torque_Nm", gd_json_num(b, torque));
   }
-  put_model(&b, root, model, cfg);
-  char *text = b.failed ? NULL : gd_json_text(root);
-  json_decref(root);
-  return text;
+  put_model(b, root, model, cfg);
+  return root;
+}
+
+char *gd_info_json(const gd_config *cfg, const gd_pair *pair, const gd_iso6336 *iso,
+                   const gd_model *model) {
+  gd_json b = {0};
+  return gd_json_finish_text(build(&b, cfg, pair, iso, model), &b);
+}
+
+gd_status gd_write_info_json(const char *path, const gd_config *cfg, const gd_pair *pair,
+                             const gd_iso6336 *iso, const gd_model *model, gd_error *err) {
+  if (path == NULL || pair == NULL) {
+    return gd_error_set(err, GD_EINVAL, "gd_write_info_json: NULL argument");
+  }
+  gd_json b = {0};
+  return gd_json_finish_file(path, build(&b, cfg, pair, iso, model), &b, "info", err);
 }

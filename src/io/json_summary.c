@@ -298,12 +298,5 @@ gd_status gd_write_sweep_summary(const char *path, const gd_config *cfg, const g
   gd_json_set(&b, root, "steps", gd_json_int(&b, (long long)r->steps));
   gd_json_set(&b, root, "rhs_evals", gd_json_int(&b, (long long)r->rhs_evals));
   gd_json_set(&b, root, "run_time_s", gd_json_num(&b, run_time_s));
-  gd_status st;
-  if (b.failed) {
-    st = gd_error_set(err, GD_ENOMEM, "%s: cannot build the summary (out of memory)", path);
-  } else {
-    st = gd_json_write_file(path, root, err);
-  }
-  json_decref(root);
-  return st;
+  return gd_json_finish_file(path, root, &b, "summary", err);
 }

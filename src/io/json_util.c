@@ -100,6 +100,24 @@ gd_status gd_json_write_file(const char *path, const json_t *root, gd_error *err
   return gd_out_file_finish(&f, bad, err);
 }
 
+gd_status gd_json_finish_file(const char *path, json_t *root, const gd_json *b, const char *what,
+                              gd_error *err) {
+  gd_status st;
+  if (root == NULL || b->failed) {
+    st = gd_error_set(err, GD_ENOMEM, "%s: cannot build the %s (out of memory)", path, what);
+  } else {
+    st = gd_json_write_file(path, root, err);
+  }
+  json_decref(root);
+  return st;
+}
+
+char *gd_json_finish_text(json_t *root, const gd_json *b) {
+  char *text = root == NULL || b->failed ? NULL : gd_json_text(root);
+  json_decref(root);
+  return text;
+}
+
 /* Tip relief and pitch errors of one gear, in the input's units. */
 void gd_json_put_flank_mods(gd_json *b, json_t *o, const gd_flank_mods *m) {
   gd_json_set(b, o, "tip_relief_um", gd_json_num(b, m->tip_relief * GD_OUT_UM_PER_M));

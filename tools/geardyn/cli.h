@@ -118,10 +118,6 @@ void cli_format(char *buf, size_t size, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
-/** Writes a number as JSON (%.10g, `null` if not finite). */
-void cli_json_number(FILE *f, double v);
-/** Writes a string as a JSON string literal (quotes and control characters escaped). */
-void cli_json_string(FILE *f, const char *s);
 /** True if the plot devices exist; prints a one-time warning (unless quiet) otherwise. */
 int cli_plots_enabled(int quiet);
 /** Seconds from a monotonic clock (for run times and ETA). */

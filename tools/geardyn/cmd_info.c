@@ -191,7 +191,7 @@ static void print_model(FILE *f, const cli_case *c) {
   row(f, "samples per mesh cycle", (double)sw->steady.samples_per_cycle, "-");
 }
 
-static int write_info_json(const cli_args *a, const char *json) {
+static int write_info_json(const cli_args *a, const cli_case *c, const gd_iso6336 *iso) {
   gd_outdir *od = NULL;
   int rc = cli_outdir_open(a->out_dir, &od);
   if (rc != GD_EXIT_OK) {
@@ -200,17 +200,8 @@ static int write_info_json(const cli_args *a, const char *json) {
   gd_error err;
   gd_error_clear(&err);
   char path[GD_CONFIG_PATH_SIZE];
-  if (cli_outdir_path(od, "info.json", path, sizeof path, &err) != GD_OK) {
-    return cli_outdir_fail(&od, &err);
-  }
-  FILE *f = fopen(path, "w");
-  if (f == NULL) {
-    gd_error_set(&err, GD_EIO, "%s: cannot write info.json", cli_out_dir_name(a->out_dir));
-    return cli_outdir_fail(&od, &err);
-  }
-  const int ok_write = fputs(json, f) >= 0; /* gd_info_json ends with a newline */
-  if (fclose(f) != 0 || !ok_write) {
-    gd_error_set(&err, GD_EIO, "%s: cannot write info.json", cli_out_dir_name(a->out_dir));
+  if (cli_outdir_path(od, "info.json", path, sizeof path, &err) != GD_OK ||
+      gd_write_info_json(path, &c->cfg, c->pair, iso, c->model, &err) != GD_OK) {
     return cli_outdir_fail(&od, &err);
   }
   return cli_outdir_commit(&od);
@@ -232,17 +223,15 @@ int cmd_info(const cli_args *a) {
     cli_case_free(&c);
     return rc;
   }
-  char *json = NULL;
-  if (a->json || a->out_dir != NULL) {
-    json = gd_info_json(&c.cfg, c.pair, &iso, c.model);
+  if (a->json) {
+    char *json = gd_info_json(&c.cfg, c.pair, &iso, c.model);
     if (json == NULL) {
       cli_errorf("out of memory building the JSON");
       cli_case_free(&c);
       return GD_EXIT_IO;
     }
-  }
-  if (a->json) {
     fputs(json, stdout); /* ends with a newline */
+    free(json);
   } else {
     printf("%s (%s)\n\n", c.cfg.name, c.cfg.source);
     print_geometry(stdout, c.pair);
@@ -252,9 +241,8 @@ int cmd_info(const cli_args *a) {
     print_model(stdout, &c);
   }
   if (a->out_dir != NULL) {
-    rc = write_info_json(a, json);
+    rc = write_info_json(a, &c, &iso);
   }
-  free(json);
   cli_case_free(&c);
   if (rc == GD_EXIT_OK && (fflush(stdout) != 0 || ferror(stdout))) {
     cli_errorf("cannot write to stdout");

@@ -159,81 +159,11 @@ static int buffers_alloc(sim_buffers *b, const gd_steady_params *sp) {
          b->samples.force != NULL && b->samples.dte_um != NULL && b->static_force != NULL;
 }
 
-static void write_point_json(FILE *f, const cli_case *c, const gd_point *pt,
-                             const gd_steady_params *sp, double run_time_s, const sim_buffers *b) {
-  fputs("{\n  \"name\": ", f);
-  cli_json_string(f, c->cfg.name);
-  fputs(",\n  \"source\": ", f);
-  cli_json_string(f, c->cfg.source);
-  const struct {
-    const char *key;
-    double v;
-  } rows[] = {
-      {"speed_rpm", cli_rad_s_to_rpm(pt->pinion_speed)},
-      {"mesh_frequency_Hz", pt->mesh_frequency},
-      {"dynamic_factor", pt->dynamic_factor},
-      {"static_mesh_force_N", gd_model_static_force(c->model)},
-      {"max_mesh_force_N", pt->max_force},
-      {"min_mesh_force_N", pt->min_force},
-      {"mean_mesh_force_N", pt->mean_force},
-      {"dte_pp_um", pt->dte_pp * CLI_M_TO_UM},
-      {"contact_loss_fraction", pt->contact_loss_fraction},
-      {"back_contact_fraction", pt->back_contact_fraction},
-      {"max_root_stress_pinion_MPa", pt->max_root_stress_pinion * CLI_PA_TO_MPA},
-      {"max_root_stress_gear_MPa", pt->max_root_stress_gear * CLI_PA_TO_MPA},
-      {"settle_cycles", (double)sp->settle_cycles},
-      {"record_cycles", (double)sp->record_cycles},
-      {"samples_per_cycle", (double)sp->samples_per_cycle},
-      {"steps", (double)pt->steps},
-      {"rhs_evals", (double)pt->rhs_evals},
-      {"run_time_s", run_time_s},
-  };
-  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; ++i) {
-    fprintf(f, ",\n  \"%s\": ", rows[i].key);
-    cli_json_number(f, rows[i].v);
-  }
-  fputs(",\n  \"dte_mesh_harmonics_um\": [", f);
-  for (size_t k = 0; k < b->n_harmonics; ++k) {
-    fputs(k > 0 ? ", " : "", f);
-    cli_json_number(f, b->harmonics[k] * CLI_M_TO_UM);
-  }
-  fputs("]\n}\n", f);
-}
-
-/** spectrum.csv: mesh_order,frequency_Hz,dte_amplitude_um (all bins up to Nyquist). */
-static gd_status write_spectrum_csv(const char *path, const sim_buffers *b, double f_mesh,
-                                    unsigned record_cycles, gd_error *err) {
-  FILE *f = fopen(path, "w");
-  if (f == NULL) {
-    return gd_error_set(err, GD_EIO, "spectrum.csv: cannot open for writing");
-  }
-  fputs("mesh_order,frequency_Hz,dte_amplitude_um\n", f);
-  for (size_t j = 0; j <= b->n_dte / 2u; ++j) {
-    /* bin j is at j·fs/n with fs = samples_per_cycle·f_mesh, n = record·samples_per_cycle,
-     * i.e. at mesh order j / record_cycles */
-    const double order = (double)j / (double)record_cycles;
-    fprintf(f, "%.10g,%.10g,%.10g\n", order, order * f_mesh, b->amp[j] * CLI_M_TO_UM);
-  }
-  const int bad = ferror(f);
-  if (fclose(f) != 0 || bad) {
-    return gd_error_set(err, GD_EIO, "spectrum.csv: write failed");
-  }
-  return GD_OK;
-}
-
-static gd_status write_json_file(const char *path, const cli_case *c, const gd_point *pt,
-                                 const gd_steady_params *sp, double run_time_s,
-                                 const sim_buffers *b, gd_error *err) {
-  FILE *f = fopen(path, "w");
-  if (f == NULL) {
-    return gd_error_set(err, GD_EIO, "point.json: cannot open for writing");
-  }
-  write_point_json(f, c, pt, sp, run_time_s, b);
-  const int bad = ferror(f);
-  if (fclose(f) != 0 || bad) {
-    return gd_error_set(err, GD_EIO, "point.json: write failed");
-  }
-  return GD_OK;
+/** The point as point.json and stdout report it (borrowed from b). */
+static gd_point_report point_report(const gd_point *pt, const gd_steady_params *sp,
+                                    double run_time_s, const sim_buffers *b) {
+  const gd_point_report pr = {pt, sp, b->harmonics, b->n_harmonics, run_time_s};
+  return pr;
 }
 
 static int row_cmp(const void *a, const void *b) {
@@ -498,13 +428,15 @@ static gd_status run(cli_case *c, const cli_args *a, sim_buffers *b, gd_outdir *
     st = cli_outdir_path(od, "spectrum.csv", path, sizeof path, err);
   }
   if (st == GD_OK) {
-    st = write_spectrum_csv(path, b, pt->mesh_frequency, sp->record_cycles, err);
+    st = gd_write_spectrum_csv(path, b->amp, b->n_dte / 2u + 1u, sp->record_cycles,
+                               pt->mesh_frequency, err);
   }
   if (st == GD_OK) {
     st = cli_outdir_path(od, "point.json", path, sizeof path, err);
   }
   if (st == GD_OK) {
-    st = write_json_file(path, c, pt, sp, *run_time, b, err);
+    const gd_point_report pr = point_report(pt, sp, *run_time, b);
+    st = gd_write_point_json(path, &c->cfg, c->model, &pr, err);
   }
   if (st == GD_OK && cli_plots_enabled(a->quiet)) {
     st = plot_all(c, b, pt, sp->record_cycles, od, err);
@@ -552,7 +484,15 @@ int cmd_simulate(const cli_args *a) {
       rc = cli_outdir_commit(&od);
     }
     if (rc == GD_EXIT_OK) {
-      write_point_json(stdout, &c, &pt, &c.cfg.sweep.steady, run_time, &b);
+      const gd_point_report pr = point_report(&pt, &c.cfg.sweep.steady, run_time, &b);
+      char *json = gd_point_json(&c.cfg, c.model, &pr);
+      if (json != NULL) {
+        fputs(json, stdout); /* ends with a newline */
+      } else {
+        cli_errorf("out of memory building the JSON");
+        rc = GD_EXIT_IO;
+      }
+      free(json);
     }
   }
   buffers_free(&b);

@@ -2,7 +2,6 @@
  * Every file goes through gd_outdir: open → write into staged paths → commit; on any failure
  * gd_outdir_abort, so a results folder never holds a half-written run.
  * SPDX-License-Identifier: GPL-3.0-or-later */
-#include <math.h>
 #include <stdarg.h>
 #include <string.h>
 #include <time.h>
@@ -56,14 +55,6 @@ int cli_outdir_fail(gd_outdir **od, const gd_error *err) {
   return cli_fail(err, 0);
 }
 
-void cli_json_number(FILE *f, double v) {
-  if (isfinite(v)) {
-    fprintf(f, "%.10g", v);
-  } else {
-    fputs("null", f);
-  }
-}
-
 int cli_plots_enabled(int quiet) {
   if (gd_plot_available()) {
     return 1;
@@ -83,21 +74,6 @@ double cli_now(void) {
     return 0.0;
   }
   return (double)ts.tv_sec + 1.0e-9 * (double)ts.tv_nsec;
-}
-
-void cli_json_string(FILE *f, const char *s) {
-  fputc('"', f);
-  for (const unsigned char *p = (const unsigned char *)s; *p != '\0'; ++p) {
-    if (*p == '"' || *p == '\\') {
-      fputc('\\', f);
-      fputc(*p, f);
-    } else if (*p < 0x20u) {
-      fprintf(f, "\\u%04x", (unsigned)*p);
-    } else {
-      fputc(*p, f);
-    }
-  }
-  fputc('"', f);
 }
 
 void cli_format(char *buf, size_t size, const char *fmt, ...) {
