@@ -131,6 +131,45 @@ gd_status gd_sweep_run(gd_model *m, const gd_sweep_params *p, gd_progress_fn pro
                        void *progress_ctx, gd_sweep_result **out, gd_error *err);
 void gd_sweep_result_destroy(gd_sweep_result **r);
 
+/* ---- derived summary of a sweep -------------------------------------------------------
+ * The per-direction figures that summary.json, the sweep plot and the CLI's text summary
+ * report, computed once from a gd_sweep_result (sweep_summary.c). */
+
+/** A run of neighbouring points (indices into one direction's points, increasing speed)
+ *  where a fraction (contact loss or back-flank contact) is > 0. */
+typedef struct {
+  unsigned first, last;        /**< point indices, first <= last */
+  double from_speed, to_speed; /**< pinion speeds of first and last, rad/s */
+  double max_fraction;         /**< largest fraction in the run, - */
+} gd_speed_range;
+
+/** One direction of a sweep. All fields are 0 / NULL if the direction was not run. */
+typedef struct {
+  int run;                    /**< the direction was run (and has points) */
+  double max_dynamic_factor;  /**< largest K_v (the first point where it occurs), - */
+  double max_dynamic_factor_speed;      /**< its pinion speed, rad/s */
+  double max_root_stress[2];            /**< largest max_root_stress_* [GD_PINION, GD_GEAR], Pa */
+  double max_root_stress_speed[2];      /**< their pinion speeds, rad/s */
+  const gd_speed_range *loss; /**< contact_loss_fraction > 0, in increasing speed */
+  size_t n_loss;
+  const gd_speed_range *back; /**< back_contact_fraction > 0, in increasing speed */
+  size_t n_back;
+} gd_sweep_direction_summary;
+
+typedef struct {
+  gd_sweep_direction_summary dir[2]; /**< [GD_SWEEP_UP], [GD_SWEEP_DOWN] */
+  /** Contact loss in either direction (the points of up and down share their speeds);
+   *  max_fraction is the larger of the two directions'. */
+  const gd_speed_range *loss_any;
+  size_t n_loss_any;
+} gd_sweep_summary;
+
+/** Fills a new summary from r (borrowed; the summary does not point into it). Caller owns
+ *  *out (gd_sweep_summary_destroy). GD_EINVAL for a NULL argument, GD_ENOMEM. */
+gd_status gd_sweep_summarize(const gd_sweep_result *r, gd_sweep_summary **out, gd_error *err);
+/** Frees the summary and its ranges; sets *s = NULL (NULL-safe). */
+void gd_sweep_summary_destroy(gd_sweep_summary **s);
+
 #ifdef __cplusplus
 }
 #endif

@@ -112,10 +112,12 @@ gd_status gd_write_point_json(const char *path, const gd_config *cfg, const gd_m
                               const gd_point_report *pr, gd_error *err);
 
 /** summary.json of a sweep: inputs echoed with units, derived values, jumps, peaks,
- *  hysteresis band, run time (s). */
+ *  hysteresis band, per-direction maxima and contact-loss ranges (from `summary`, the
+ *  gd_sweep_summarize of r), run time (s). */
 gd_status gd_write_sweep_summary(const char *path, const gd_config *cfg, const gd_pair *pair,
                                  const gd_model *model, const gd_sweep_result *r,
-                                 double run_time_s, gd_error *err);
+                                 const gd_sweep_summary *summary, double run_time_s,
+                                 gd_error *err);
 
 /* ---- plots --------------------------------------------------------------------------- */
 /** True if PLplot has its cairo devices (plplot-driver-cairo; geardyn draws with
@@ -131,9 +133,9 @@ void gd_plot_warm_up(void);
 
 /** sweep.png + sweep.svg from a path without extension ("out/sweep"): K_v against speed
  *  (rpm), up and down in two colours, main resonance and its 0.5/1.5/2 multiples marked,
- *  contact-loss ranges shaded. */
+ *  contact-loss ranges shaded (summary->loss_any; summary: the gd_sweep_summarize of r). */
 gd_status gd_plot_sweep(const char *path_noext, const char *title, const gd_sweep_result *r,
-                        gd_error *err);
+                        const gd_sweep_summary *summary, gd_error *err);
 
 /** Comparison of K_v curves of several sweeps (e.g. standard vs HCR), one colour each,
  *  up solid / down dashed. */

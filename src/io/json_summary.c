@@ -160,31 +160,23 @@ static void put_derived(gd_json *b, json_t *root, const gd_pair *pair, const gd_
   }
 }
 
-/* Speed ranges (rpm) of consecutive points with contact loss, in increasing speed. */
-static json_t *loss_ranges(gd_json *b, const gd_point *p, unsigned n) {
-  if (p == NULL) {
+/* Speed ranges (rpm) with contact loss of one direction, in increasing speed. */
+static json_t *loss_ranges(gd_json *b, const gd_sweep_direction_summary *d) {
+  if (!d->run) {
     return gd_json_null(b);
   }
   json_t *arr = gd_json_array(b);
-  for (unsigned i = 0; i < n;) {
-    if (!(p[i].contact_loss_fraction > 0.0)) {
-      ++i;
-      continue;
-    }
-    unsigned j = i;
-    while (j + 1 < n && p[j + 1].contact_loss_fraction > 0.0) {
-      ++j;
-    }
+  for (size_t i = 0; i < d->n_loss; ++i) {
     json_t *pair = gd_json_array(b);
-    gd_json_append(b, pair, gd_json_num(b, rpm(p[i].pinion_speed)));
-    gd_json_append(b, pair, gd_json_num(b, rpm(p[j].pinion_speed)));
+    gd_json_append(b, pair, gd_json_num(b, rpm(d->loss[i].from_speed)));
+    gd_json_append(b, pair, gd_json_num(b, rpm(d->loss[i].to_speed)));
     gd_json_append(b, arr, pair);
-    i = j + 1;
   }
   return arr;
 }
 
-static void put_results(gd_json *b, json_t *root, const gd_sweep_result *r) {
+static void put_results(gd_json *b, json_t *root, const gd_sweep_result *r,
+                        const gd_sweep_summary *sum) {
   json_t *arr = gd_json_set(b, root, "jumps", gd_json_array(b));
   for (size_t i = 0; i < r->n_jumps && r->jumps != NULL; ++i) {
     const gd_jump *j = &r->jumps[i];
@@ -215,21 +207,14 @@ static void put_results(gd_json *b, json_t *root, const gd_sweep_result *r) {
   }
   json_t *mx = gd_json_set(b, root, "max_dynamic_factor", gd_json_object(b));
   json_t *mxs = gd_json_set(b, root, "max_dynamic_factor_speed_rpm", gd_json_object(b));
-  const gd_point *dirs[2] = {r->up, r->down};
   for (int d = 0; d < 2; ++d) {
     const char *name = dir_name((gd_sweep_direction)d);
-    const gd_point *p = dirs[d];
-    unsigned best = 0;
-    int any = 0;
-    for (unsigned i = 0; p != NULL && i < r->n; ++i) {
-      if (!any || p[i].dynamic_factor > p[best].dynamic_factor) {
-        best = i;
-        any = 1;
-      }
-    }
-    gd_json_set(b, mx, name, any ? gd_json_num(b, p[best].dynamic_factor) : gd_json_null(b));
-    gd_json_set(b, mxs, name, any ? gd_json_num(b, rpm(p[best].pinion_speed)) : gd_json_null(b));
+    const gd_sweep_direction_summary *ds = &sum->dir[d];
+    gd_json_set(b, mx, name, ds->run ? gd_json_num(b, ds->max_dynamic_factor) : gd_json_null(b));
+    gd_json_set(b, mxs, name,
+                ds->run ? gd_json_num(b, rpm(ds->max_dynamic_factor_speed)) : gd_json_null(b));
   }
+  const gd_point *dirs[2] = {r->up, r->down};
   /* Tooth friction: efficiency range and largest friction power of each direction. */
   json_t *eff = gd_json_set(b, root, "mesh_efficiency_range", gd_json_object(b));
   json_t *pfm = gd_json_set(b, root, "max_friction_power_W", gd_json_object(b));
@@ -257,33 +242,29 @@ static void put_results(gd_json *b, json_t *root, const gd_sweep_result *r) {
   json_t *rss = gd_json_set(b, root, "max_root_stress_speed_rpm", gd_json_object(b));
   for (int d = 0; d < 2; ++d) {
     const char *name = dir_name((gd_sweep_direction)d);
-    const gd_point *p = dirs[d];
-    if (p == NULL || r->n == 0) {
+    const gd_sweep_direction_summary *ds = &sum->dir[d];
+    if (!ds->run) {
       gd_json_set(b, rs, name, gd_json_null(b));
       gd_json_set(b, rss, name, gd_json_null(b));
       continue;
     }
-    unsigned b1 = 0, b2 = 0;
-    for (unsigned i = 1; i < r->n; ++i) {
-      b1 = p[i].max_root_stress_pinion > p[b1].max_root_stress_pinion ? i : b1;
-      b2 = p[i].max_root_stress_gear > p[b2].max_root_stress_gear ? i : b2;
-    }
     json_t *o = gd_json_set(b, rs, name, gd_json_object(b));
-    gd_json_set(b, o, "pinion", gd_json_num(b, p[b1].max_root_stress_pinion * GD_OUT_MPA_PER_PA));
-    gd_json_set(b, o, "gear", gd_json_num(b, p[b2].max_root_stress_gear * GD_OUT_MPA_PER_PA));
+    gd_json_set(b, o, "pinion", gd_json_num(b, ds->max_root_stress[GD_PINION] * GD_OUT_MPA_PER_PA));
+    gd_json_set(b, o, "gear", gd_json_num(b, ds->max_root_stress[GD_GEAR] * GD_OUT_MPA_PER_PA));
     o = gd_json_set(b, rss, name, gd_json_object(b));
-    gd_json_set(b, o, "pinion", gd_json_num(b, rpm(p[b1].pinion_speed)));
-    gd_json_set(b, o, "gear", gd_json_num(b, rpm(p[b2].pinion_speed)));
+    gd_json_set(b, o, "pinion", gd_json_num(b, rpm(ds->max_root_stress_speed[GD_PINION])));
+    gd_json_set(b, o, "gear", gd_json_num(b, rpm(ds->max_root_stress_speed[GD_GEAR])));
   }
   json_t *cl = gd_json_set(b, root, "contact_loss_ranges_rpm", gd_json_object(b));
-  gd_json_set(b, cl, "up", loss_ranges(b, r->up, r->n));
-  gd_json_set(b, cl, "down", loss_ranges(b, r->down, r->n));
+  gd_json_set(b, cl, "up", loss_ranges(b, &sum->dir[GD_SWEEP_UP]));
+  gd_json_set(b, cl, "down", loss_ranges(b, &sum->dir[GD_SWEEP_DOWN]));
 }
 
 gd_status gd_write_sweep_summary(const char *path, const gd_config *cfg, const gd_pair *pair,
                                  const gd_model *model, const gd_sweep_result *r,
-                                 double run_time_s, gd_error *err) {
-  if (path == NULL || r == NULL) {
+                                 const gd_sweep_summary *summary, double run_time_s,
+                                 gd_error *err) {
+  if (path == NULL || r == NULL || summary == NULL) {
     return gd_error_set(err, GD_EINVAL, "gd_write_sweep_summary: NULL argument");
   }
   gd_json b = {0};
@@ -293,7 +274,7 @@ gd_status gd_write_sweep_summary(const char *path, const gd_config *cfg, const g
   gd_json_set(&b, root, "source", cfg != NULL ? gd_json_str(&b, cfg->source) : gd_json_null(&b));
   put_inputs(&b, root, cfg);
   put_derived(&b, root, pair, model, r, cfg);
-  put_results(&b, root, r);
+  put_results(&b, root, r, summary);
   gd_json_set(&b, root, "points", gd_json_int(&b, r->n));
   gd_json_set(&b, root, "steps", gd_json_int(&b, (long long)r->steps));
   gd_json_set(&b, root, "rhs_evals", gd_json_int(&b, (long long)r->rhs_evals));

@@ -25,7 +25,8 @@ typedef struct {
   unsigned n;
   const double *speed;   /**< rpm, n */
   const double *kv[2];   /**< up, down (NULL if not run) */
-  const unsigned char *loss; /**< n flags: contact loss in either direction */
+  const gd_speed_range *loss; /**< contact loss in either direction (point indices) */
+  size_t n_loss;
   double resonance_rpm;
   double natural_frequency;
 } sweep_plot;
@@ -43,22 +44,14 @@ static void kv_range(const double *const *kv, size_t nk, unsigned n, double *lo,
 
 static void draw_loss_bands(const sweep_plot *p, double ymin, double ymax) {
   plcol0(GD_PC_SHADE);
-  for (unsigned i = 0; i < p->n;) {
-    if (!p->loss[i]) {
-      ++i;
-      continue;
-    }
-    unsigned j = i;
-    while (j + 1 < p->n && p->loss[j + 1]) {
-      ++j;
-    }
+  for (size_t k = 0; k < p->n_loss; ++k) {
+    const unsigned i = p->loss[k].first, j = p->loss[k].last;
     /* a point stands for the speeds up to half-way to its neighbours */
     PLFLT x0 = i > 0 ? 0.5 * (p->speed[i - 1] + p->speed[i]) : p->speed[i];
     PLFLT x1 = j + 1 < p->n ? 0.5 * (p->speed[j] + p->speed[j + 1]) : p->speed[j];
     PLFLT xs[4] = {x0, x1, x1, x0};
     PLFLT ys[4] = {ymin, ymin, ymax, ymax};
     plfill(4, xs, ys);
-    i = j + 1;
   }
 }
 
@@ -95,10 +88,7 @@ static void draw_sweep(const void *ctx) {
   }
   double ymin = INFINITY, ymax = -INFINITY;
   kv_range(p->kv, 2, p->n, &ymin, &ymax);
-  int any_loss = 0;
-  for (unsigned i = 0; i < p->n; ++i) {
-    any_loss = any_loss || p->loss[i];
-  }
+  const int any_loss = p->n_loss > 0;
   int has_res = p->resonance_rpm > 0.0 && isfinite(p->resonance_rpm);
   size_t n_legend = (size_t)((p->kv[0] != NULL) + (p->kv[1] != NULL) + has_res + any_loss);
   gd_plot_pad_range(&ymin, &ymax, GD_SWEEP_PAD_BOTTOM, gd_plot_legend_headroom(n_legend));
@@ -142,16 +132,16 @@ static double point_rpm(const gd_sweep_result *r, unsigned i) {
 }
 
 gd_status gd_plot_sweep(const char *path_noext, const char *title, const gd_sweep_result *r,
-                        gd_error *err) {
+                        const gd_sweep_summary *summary, gd_error *err) {
   if (r == NULL || (r->up == NULL && r->down == NULL) || r->n == 0) {
     return gd_error_set(err, GD_EINVAL, "gd_plot_sweep: empty sweep result");
   }
+  if (summary == NULL) {
+    return gd_error_set(err, GD_EINVAL, "gd_plot_sweep: NULL summary");
+  }
   unsigned n = r->n;
   double *buf = malloc(3 * (size_t)n * sizeof *buf);
-  unsigned char *loss = calloc(n, 1);
-  if (buf == NULL || loss == NULL) {
-    free(buf);
-    free(loss);
+  if (buf == NULL) {
     return gd_error_set(err, GD_ENOMEM, "gd_plot_sweep: out of memory (%u points)", n);
   }
   double *speed = buf, *up = buf + n, *down = buf + 2 * (size_t)n;
@@ -159,18 +149,21 @@ gd_status gd_plot_sweep(const char *path_noext, const char *title, const gd_swee
     speed[i] = point_rpm(r, i);
     if (r->up != NULL) {
       up[i] = r->up[i].dynamic_factor;
-      loss[i] = loss[i] || r->up[i].contact_loss_fraction > 0.0;
     }
     if (r->down != NULL) {
       down[i] = r->down[i].dynamic_factor;
-      loss[i] = loss[i] || r->down[i].contact_loss_fraction > 0.0;
     }
   }
-  sweep_plot p = {title, n, speed, {r->up != NULL ? up : NULL, r->down != NULL ? down : NULL},
-                  loss, r->main_resonance_speed * GD_PLOT_RPM_PER_RAD_S, r->natural_frequency};
+  sweep_plot p = {title,
+                  n,
+                  speed,
+                  {r->up != NULL ? up : NULL, r->down != NULL ? down : NULL},
+                  summary->loss_any,
+                  summary->n_loss_any,
+                  r->main_resonance_speed * GD_PLOT_RPM_PER_RAD_S,
+                  r->natural_frequency};
   gd_status st = gd_plot_render(path_noext, draw_sweep, &p, err);
   free(buf);
-  free(loss);
   return st;
 }
 

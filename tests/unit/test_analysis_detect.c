@@ -4,6 +4,8 @@
  * - jump / peak / hysteresis detection of gd_sweep_run, through a hand-built result passed to
  *   the private detector (src/analysis/detect_impl.h): a step in K_v is a jump, a steep but
  *   smooth flank is not; a peak's ratio is speed / main resonance speed.
+ * - gd_sweep_summarize: per-direction maxima and contact-loss / back-flank ranges of a
+ *   hand-built result, counted by hand.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "test_support.h"
 
@@ -115,11 +117,72 @@ static void test_detect_small_bumps_are_not_peaks(void **state) {
   gd_sweep_result_destroy(&r);
 }
 
+/* gd_sweep_summarize: maxima are the first point of the largest value; ranges are runs of
+ * neighbouring points with a fraction > 0 (a single point is a range); loss_any is the union
+ * of both directions' contact loss, merged where runs touch. */
+static void test_sweep_summary(void **state) {
+  (void)state;
+  const unsigned n = 10; /* speeds 10, 20, ..., 100 */
+  gd_sweep_result *r = make_result(n);
+  for (unsigned i = 0; i < n; ++i) {
+    r->up[i].dynamic_factor = i == 3 || i == 6 ? 2.0 : 1.0; /* tie: the first (i = 3) wins */
+    r->down[i].dynamic_factor = 1.0 + 0.1 * (double)i;
+    r->up[i].max_root_stress_pinion = 100.0e6 + (i == 8 ? 50.0e6 : 0.0);
+    r->up[i].max_root_stress_gear = 90.0e6 + (i == 2 ? 10.0e6 : 0.0);
+  }
+  /* up loss at 1-2 and 5; down loss at 3 and 9; up back-flank at 7 */
+  r->up[1].contact_loss_fraction = 0.1;
+  r->up[2].contact_loss_fraction = 0.3;
+  r->up[5].contact_loss_fraction = 0.2;
+  r->down[3].contact_loss_fraction = 0.4;
+  r->down[9].contact_loss_fraction = 0.05;
+  r->up[7].back_contact_fraction = 0.01;
+  gd_sweep_summary *s = NULL;
+  gd_error err;
+  assert_int_equal(gd_sweep_summarize(r, &s, &err), GD_OK);
+  const gd_sweep_direction_summary *u = &s->dir[GD_SWEEP_UP], *d = &s->dir[GD_SWEEP_DOWN];
+  assert_true(u->run && d->run);
+  assert_true(u->max_dynamic_factor == 2.0 && u->max_dynamic_factor_speed == 40.0);
+  assert_true(fabs(d->max_dynamic_factor - 1.9) < 1e-12 && d->max_dynamic_factor_speed == 100.0);
+  assert_true(u->max_root_stress[GD_PINION] == 150.0e6 && u->max_root_stress_speed[GD_PINION] == 90.0);
+  assert_true(u->max_root_stress[GD_GEAR] == 100.0e6 && u->max_root_stress_speed[GD_GEAR] == 30.0);
+  assert_int_equal(u->n_loss, 2);
+  assert_int_equal(u->loss[0].first, 1);
+  assert_int_equal(u->loss[0].last, 2);
+  assert_true(u->loss[0].from_speed == 20.0 && u->loss[0].to_speed == 30.0);
+  assert_true(u->loss[0].max_fraction == 0.3);
+  assert_true(u->loss[1].first == 5 && u->loss[1].last == 5 && u->loss[1].max_fraction == 0.2);
+  assert_int_equal(u->n_back, 1);
+  assert_true(u->back[0].first == 7 && u->back[0].max_fraction == 0.01);
+  assert_int_equal(d->n_loss, 2);
+  assert_int_equal(d->n_back, 0);
+  /* union: 1-3 (up 1-2 touches down 3), 5, 9 */
+  assert_int_equal(s->n_loss_any, 3);
+  assert_true(s->loss_any[0].first == 1 && s->loss_any[0].last == 3);
+  assert_true(s->loss_any[0].max_fraction == 0.4);
+  assert_true(s->loss_any[1].first == 5 && s->loss_any[1].last == 5);
+  assert_true(s->loss_any[2].first == 9 && s->loss_any[2].last == 9);
+  gd_sweep_summary_destroy(&s);
+  assert_null(s);
+  /* a direction not run has nothing */
+  free(r->down);
+  r->down = NULL;
+  assert_int_equal(gd_sweep_summarize(r, &s, &err), GD_OK);
+  assert_false(s->dir[GD_SWEEP_DOWN].run);
+  assert_int_equal(s->dir[GD_SWEEP_DOWN].n_loss, 0);
+  assert_int_equal(s->n_loss_any, 2);
+  gd_sweep_summary_destroy(&s);
+  gd_sweep_summary_destroy(&s); /* NULL-safe */
+  assert_int_equal(gd_sweep_summarize(NULL, &s, &err), GD_EINVAL);
+  gd_sweep_result_destroy(&r);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_spectrum_sinusoids),
       cmocka_unit_test(test_detect_jump_and_hysteresis),
       cmocka_unit_test(test_detect_small_bumps_are_not_peaks),
+      cmocka_unit_test(test_sweep_summary),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -149,7 +149,12 @@ static void test_summary(void **state) {
   gd_error err;
   gd_error_clear(&err);
   /* pair and model may be NULL: the values that need them are null */
-  assert_int_equal(gd_write_sweep_summary(path, &cfg, NULL, NULL, &r, 12.5, &err), GD_OK);
+  gd_sweep_summary *sum = NULL;
+  assert_int_equal(gd_sweep_summarize(&r, &sum, &err), GD_OK);
+  assert_int_equal(gd_write_sweep_summary(path, &cfg, NULL, NULL, &r, sum, 12.5, &err), GD_OK);
+  gd_sweep_summary_destroy(&sum);
+  assert_int_equal(gd_write_sweep_summary(path, &cfg, NULL, NULL, &r, NULL, 12.5, &err),
+                   GD_EINVAL);
   json_error_t je;
   json_t *root = json_load_file(path, 0, &je);
   if (root == NULL) {
@@ -229,7 +234,9 @@ static void test_summary(void **state) {
   /* no hysteresis, no down sweep: nulls */
   r.hysteresis_from = r.hysteresis_to = 0.0;
   r.down = NULL;
-  assert_int_equal(gd_write_sweep_summary(path, &cfg, NULL, NULL, &r, 1.0, &err), GD_OK);
+  assert_int_equal(gd_sweep_summarize(&r, &sum, &err), GD_OK);
+  assert_int_equal(gd_write_sweep_summary(path, &cfg, NULL, NULL, &r, sum, 1.0, &err), GD_OK);
+  gd_sweep_summary_destroy(&sum);
   root = json_load_file(path, 0, &je);
   assert_non_null(root);
   assert_true(json_is_null(at(root, "hysteresis_band_rpm")));

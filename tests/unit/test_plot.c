@@ -171,14 +171,19 @@ static void test_plot_sweep(void **state) {
   snprintf(noext, sizeof noext, "%s/sweep", gd_test_root());
   gd_error err;
   gd_error_clear(&err);
-  assert_int_equal(gd_plot_sweep(noext, "Paper pair (z = 49/51, m = 4 mm), T = 500 N·m", &r,
+  gd_sweep_summary *sum = NULL;
+  assert_int_equal(gd_sweep_summarize(&r, &sum, &err), GD_OK);
+  assert_int_equal(gd_plot_sweep(noext, "Paper pair (z = 49/51, m = 4 mm), T = 500 N·m", &r, sum,
                                  &err),
                    GD_OK);
+  gd_sweep_summary_destroy(&sum);
   check_png_svg(noext);
   /* up only */
   r.down = NULL;
   snprintf(noext, sizeof noext, "%s/sweep_up", gd_test_root());
-  assert_int_equal(gd_plot_sweep(noext, "up only", &r, &err), GD_OK);
+  assert_int_equal(gd_sweep_summarize(&r, &sum, &err), GD_OK);
+  assert_int_equal(gd_plot_sweep(noext, "up only", &r, sum, &err), GD_OK);
+  gd_sweep_summary_destroy(&sum);
   check_png_svg(noext);
   check_no_tmp();
 }

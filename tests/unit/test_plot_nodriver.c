@@ -49,7 +49,10 @@ static void test_no_cairo(void **state) {
   r.n = 1;
   r.up = &pt;
   gd_error_clear(&err);
-  assert_int_equal(gd_plot_sweep(noext, "t", &r, &err), GD_EIO);
+  gd_sweep_summary *sum = NULL;
+  assert_int_equal(gd_sweep_summarize(&r, &sum, &err), GD_OK);
+  assert_int_equal(gd_plot_sweep(noext, "t", &r, sum, &err), GD_EIO);
+  gd_sweep_summary_destroy(&sum);
   assert_non_null(strstr(err.message, "plplot-driver-cairo"));
 }
 

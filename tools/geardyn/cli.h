@@ -170,9 +170,20 @@ int cli_interrupted(void);
 
 /* ---- text summary of a sweep (cmd_sweep.c) --------------------------------------------- */
 /** Prints the per-case summary (εα, natural frequency, main resonance, K_v max up/down, jumps,
- *  peaks with ratios, contact-loss ranges, hysteresis, run time) to f. */
+ *  peaks with ratios, contact-loss ranges, hysteresis, run time) to f; s is the
+ *  gd_sweep_summarize of r. */
 void cli_print_sweep_summary(FILE *f, const char *label, const cli_case *c,
-                             const gd_sweep_result *r, double run_time_s);
+                             const gd_sweep_result *r, const gd_sweep_summary *s,
+                             double run_time_s);
+
+/* ---- the files of a sweep (sweep_output.c) --------------------------------------------- */
+/** Writes sweep.csv, summary.json and (if plots) sweep.png/.svg and
+ *  sweep_root_stress.png/.svg of one sweep into od: in the sub-folder `label`, whose name
+ *  is also added to the plot titles, or at the top if label is NULL. s: the
+ *  gd_sweep_summarize of r. Returns the first failure (err filled). */
+gd_status cli_write_sweep_outputs(gd_outdir *od, const char *label, const cli_case *c,
+                                  const gd_sweep_result *r, const gd_sweep_summary *s,
+                                  double run_time_s, int plots, gd_error *err);
 /** Total number of points a sweep runs (points × directions). */
 unsigned cli_sweep_total_points(const gd_sweep_params *p);
 
@@ -190,6 +201,7 @@ typedef struct {
 typedef struct {
   cli_case c;
   gd_sweep_result *r;
+  gd_sweep_summary *summary; /**< gd_sweep_summarize of r */
   gd_status st;
   gd_error err;
   double run_time; /**< s */
@@ -204,9 +216,8 @@ int cli_multi_sweep(const cli_args *a, const char *file, const cli_case_spec *sp
                     const char *what, const char *compare_title, cli_sweep_run *runs,
                     double *wall);
 void cli_sweep_runs_free(cli_sweep_run *runs, size_t n);
-/** Largest K_v of a direction (0 if pts is NULL) and, if speed is not NULL, the pinion
- *  speed (rad/s) where it occurs. */
-double cli_max_kv(const gd_point *pts, unsigned n, double *speed);
+/** Largest K_v of direction d of a sweep summary, 0 if that direction was not run. */
+double cli_max_kv(const gd_sweep_summary *s, gd_sweep_direction d);
 
 /* ---- commands -------------------------------------------------------------------------- */
 int cmd_demo(const cli_args *a);

@@ -31,9 +31,9 @@ static const cli_case_spec demo_specs[] = {
 #define DEMO_N (sizeof demo_specs / sizeof demo_specs[0])
 
 static void print_comparison(const cli_sweep_run *runs) {
-  const gd_sweep_result *s = runs[0].r, *h = runs[1].r;
-  const double su = cli_max_kv(s->up, s->n, NULL), sd = cli_max_kv(s->down, s->n, NULL);
-  const double hu = cli_max_kv(h->up, h->n, NULL), hd = cli_max_kv(h->down, h->n, NULL);
+  const gd_sweep_summary *s = runs[0].summary, *h = runs[1].summary;
+  const double su = cli_max_kv(s, GD_SWEEP_UP), sd = cli_max_kv(s, GD_SWEEP_DOWN);
+  const double hu = cli_max_kv(h, GD_SWEEP_UP), hd = cli_max_kv(h, GD_SWEEP_DOWN);
   printf("hcr relative to standard: max K_v");
   if (su > 0.0 && hu > 0.0) {
     printf(" up %+.1f %%", 100.0 * (hu / su - 1.0));

@@ -2,8 +2,6 @@
  * with progress; writes sweep.csv, summary.json (with the wall time), sweep.png/.svg and a
  * short text summary on stdout. The text summary is shared with `geardyn demo`.
  * SPDX-License-Identifier: GPL-3.0-or-later */
-#include <math.h>
-#include <string.h>
 
 #include "cli.h"
 
@@ -17,79 +15,49 @@ unsigned cli_sweep_total_points(const gd_sweep_params *p) {
 
 static const char *dir_name(gd_sweep_direction d) { return d == GD_SWEEP_UP ? "up" : "down"; }
 
-static double point_fraction(const gd_point *p, int back) {
-  return back ? p->back_contact_fraction : p->contact_loss_fraction;
-}
-
-/** Prints the speed ranges (rpm) of neighbouring points where the contact-loss (or, with
- *  `back`, the back-flank) fraction is > 0, e.g. " 2500-2800 rpm (max 0.31)"; " none" if
- *  there is none. pts are in increasing speed. */
-static void print_ranges(FILE *f, const gd_point *pts, unsigned n, int back) {
-  unsigned shown = 0, more = 0;
-  unsigned i = 0;
-  while (i < n) {
-    if (!(point_fraction(&pts[i], back) > 0.0)) {
-      ++i;
-      continue;
-    }
-    unsigned j = i;
-    double fmax = 0.0;
-    while (j < n && point_fraction(&pts[j], back) > 0.0) {
-      const double fj = point_fraction(&pts[j], back);
-      fmax = fj > fmax ? fj : fmax;
-      ++j;
-    }
-    if (shown < CLI_SUMMARY_MAX_ITEMS) {
-      if (j - 1 > i) {
-        fprintf(f, "%s %.0f-%.0f rpm (max %.3g)", shown > 0 ? "," : "",
-                cli_rad_s_to_rpm(pts[i].pinion_speed), cli_rad_s_to_rpm(pts[j - 1].pinion_speed),
-                fmax);
-      } else {
-        fprintf(f, "%s %.0f rpm (%.3g)", shown > 0 ? "," : "",
-                cli_rad_s_to_rpm(pts[i].pinion_speed), fmax);
-      }
-      ++shown;
+/** Prints speed ranges (rpm) with their largest fraction, e.g. " 2500-2800 rpm (max 0.31)",
+ *  the first CLI_SUMMARY_MAX_ITEMS of them; " none" if there is none. */
+static void print_ranges(FILE *f, const gd_speed_range *ranges, size_t n) {
+  for (size_t k = 0; k < n && k < CLI_SUMMARY_MAX_ITEMS; ++k) {
+    const gd_speed_range *g = &ranges[k];
+    if (g->last > g->first) {
+      fprintf(f, "%s %.0f-%.0f rpm (max %.3g)", k > 0 ? "," : "",
+              cli_rad_s_to_rpm(g->from_speed), cli_rad_s_to_rpm(g->to_speed), g->max_fraction);
     } else {
-      ++more;
+      fprintf(f, "%s %.0f rpm (%.3g)", k > 0 ? "," : "", cli_rad_s_to_rpm(g->from_speed),
+              g->max_fraction);
     }
-    i = j;
   }
-  if (shown == 0) {
+  if (n == 0) {
     fprintf(f, " none");
   }
-  if (more > 0) {
-    fprintf(f, " ... and %u more", more);
+  if (n > CLI_SUMMARY_MAX_ITEMS) {
+    fprintf(f, " ... and %zu more", n - CLI_SUMMARY_MAX_ITEMS);
   }
 }
 
 void cli_print_sweep_summary(FILE *f, const char *label, const cli_case *c,
-                             const gd_sweep_result *r, double run_time_s) {
+                             const gd_sweep_result *r, const gd_sweep_summary *s,
+                             double run_time_s) {
   const gd_pair_geom *g = gd_pair_get_geom(c->pair);
   fprintf(f, "%s (%s, %s)\n", label, c->cfg.name, c->cfg.source);
   fprintf(f, "  contact ratio          %.4g\n", g->contact_ratio);
   fprintf(f, "  natural frequency      %.6g Hz\n", r->natural_frequency);
   fprintf(f, "  main resonance         %.6g rpm\n", cli_rad_s_to_rpm(r->main_resonance_speed));
-  const gd_point *dirs[2] = {r->up, r->down};
   for (int d = 0; d < 2; ++d) {
-    if (dirs[d] == NULL) {
-      continue;
+    const gd_sweep_direction_summary *ds = &s->dir[d];
+    if (ds->run) {
+      fprintf(f, "  max K_v %-4s           %.4f at %.0f rpm\n", dir_name((gd_sweep_direction)d),
+              ds->max_dynamic_factor, cli_rad_s_to_rpm(ds->max_dynamic_factor_speed));
     }
-    double w = 0.0;
-    const double kv = cli_max_kv(dirs[d], r->n, &w);
-    fprintf(f, "  max K_v %-4s           %.4f at %.0f rpm\n", dir_name((gd_sweep_direction)d), kv,
-            cli_rad_s_to_rpm(w));
   }
   for (int d = 0; d < 2; ++d) {
-    if (dirs[d] == NULL) {
-      continue;
+    const gd_sweep_direction_summary *ds = &s->dir[d];
+    if (ds->run) {
+      fprintf(f, "  max root stress %-4s   %.1f MPa pinion, %.1f MPa gear\n",
+              dir_name((gd_sweep_direction)d), ds->max_root_stress[GD_PINION] * CLI_PA_TO_MPA,
+              ds->max_root_stress[GD_GEAR] * CLI_PA_TO_MPA);
     }
-    double s1 = dirs[d][0].max_root_stress_pinion, s2 = dirs[d][0].max_root_stress_gear;
-    for (unsigned i = 1; i < r->n; ++i) {
-      s1 = fmax(s1, dirs[d][i].max_root_stress_pinion);
-      s2 = fmax(s2, dirs[d][i].max_root_stress_gear);
-    }
-    fprintf(f, "  max root stress %-4s   %.1f MPa pinion, %.1f MPa gear\n",
-            dir_name((gd_sweep_direction)d), s1 * CLI_PA_TO_MPA, s2 * CLI_PA_TO_MPA);
   }
   /* one jump / peak per line, the label on the first */
   const char *const blank = "";
@@ -119,21 +87,18 @@ void cli_print_sweep_summary(FILE *f, const char *label, const cli_case *c,
     fprintf(f, "%24s ... and %zu more\n", blank, r->n_peaks - CLI_SUMMARY_MAX_ITEMS);
   }
   for (int d = 0; d < 2; ++d) {
-    if (dirs[d] == NULL) {
-      continue;
+    const gd_sweep_direction_summary *ds = &s->dir[d];
+    if (ds->run) {
+      fprintf(f, "  contact loss %-4s     ", dir_name((gd_sweep_direction)d));
+      print_ranges(f, ds->loss, ds->n_loss);
+      fprintf(f, "\n");
     }
-    fprintf(f, "  contact loss %-4s     ", dir_name((gd_sweep_direction)d));
-    print_ranges(f, dirs[d], r->n, 0);
-    fprintf(f, "\n");
   }
   for (int d = 0; d < 2; ++d) {
-    int any_back = 0;
-    for (unsigned i = 0; dirs[d] != NULL && i < r->n; ++i) {
-      any_back = any_back || dirs[d][i].back_contact_fraction > 0.0;
-    }
-    if (any_back) {
+    const gd_sweep_direction_summary *ds = &s->dir[d];
+    if (ds->n_back > 0) {
       fprintf(f, "  back-flank %-4s       ", dir_name((gd_sweep_direction)d));
-      print_ranges(f, dirs[d], r->n, 1);
+      print_ranges(f, ds->back, ds->n_back);
       fprintf(f, "\n");
     }
   }
@@ -145,36 +110,6 @@ void cli_print_sweep_summary(FILE *f, const char *label, const cli_case *c,
   }
   fprintf(f, "  run time               %.3g s (%lu steps, %lu rhs evaluations)\n", run_time_s,
           r->steps, r->rhs_evals);
-}
-
-static gd_status write_outputs(const cli_case *c, const cli_args *a, const gd_sweep_result *r,
-                               double run_time_s, gd_outdir *od, gd_error *err) {
-  char path[GD_CONFIG_PATH_SIZE];
-  gd_status st = cli_outdir_path(od, "sweep.csv", path, sizeof path, err);
-  if (st == GD_OK) {
-    st = gd_write_sweep_csv(path, r, err);
-  }
-  if (st == GD_OK) {
-    st = cli_outdir_path(od, "summary.json", path, sizeof path, err);
-  }
-  if (st == GD_OK) {
-    st = gd_write_sweep_summary(path, &c->cfg, c->pair, c->model, r, run_time_s, err);
-  }
-  if (st == GD_OK && cli_plots_enabled(a->quiet)) {
-    st = cli_outdir_path(od, "sweep", path, sizeof path, err);
-    if (st == GD_OK) {
-      st = gd_plot_sweep(path, c->cfg.name, r, err);
-    }
-    if (st == GD_OK) {
-      st = cli_outdir_path(od, "sweep_root_stress", path, sizeof path, err);
-    }
-    if (st == GD_OK) {
-      char title[GD_CONFIG_NAME_SIZE + 32];
-      cli_format(title, sizeof title, "%s: max tooth-root stress", c->cfg.name);
-      st = gd_plot_sweep_root_stress(path, title, r, err);
-    }
-  }
-  return st;
 }
 
 /* --torques T1,T2,...: one independent sweep per pinion torque, in parallel, each in
@@ -202,8 +137,8 @@ static int sweep_torques(const cli_args *a) {
   }
   printf("torque, N m   max K_v up   max K_v down\n");
   for (size_t i = 0; i < a->n_torques; ++i) {
-    printf("%11g   %10.4f   %12.4f\n", a->torques[i], cli_max_kv(runs[i].r->up, runs[i].r->n, NULL),
-           cli_max_kv(runs[i].r->down, runs[i].r->n, NULL));
+    printf("%11g   %10.4f   %12.4f\n", a->torques[i], cli_max_kv(runs[i].summary, GD_SWEEP_UP),
+           cli_max_kv(runs[i].summary, GD_SWEEP_DOWN));
   }
   printf("wall time %.3g s; written to %s/ (torque_*Nm/, compare.png/.svg)\n", wall,
          cli_out_dir_name(a->out_dir));
@@ -264,19 +199,23 @@ int cmd_sweep(const cli_args *a) {
     cli_errorf("interrupted; nothing written");
     return GD_EXIT_INTERRUPTED;
   }
+  gd_sweep_summary *sum = NULL;
   if (st != GD_OK) {
     gd_error_prefix(&err, "%s: ", c.cfg.source);
     rc = cli_outdir_fail(&od, &err);
-  } else if (write_outputs(&c, a, r, run_time, od, &err) != GD_OK) {
+  } else if (gd_sweep_summarize(r, &sum, &err) != GD_OK ||
+             cli_write_sweep_outputs(od, NULL, &c, r, sum, run_time, cli_plots_enabled(a->quiet),
+                                     &err) != GD_OK) {
     rc = cli_outdir_fail(&od, &err);
   } else {
     rc = cli_outdir_commit(&od);
   }
   if (rc == GD_EXIT_OK) {
-    cli_print_sweep_summary(stdout, "sweep", &c, r, run_time);
+    cli_print_sweep_summary(stdout, "sweep", &c, r, sum, run_time);
     printf("  written to             %s/ (sweep.csv, summary.json, sweep[_root_stress].png/.svg)\n",
            cli_out_dir_name(a->out_dir));
   }
+  gd_sweep_summary_destroy(&sum);
   gd_sweep_result_destroy(&r);
   cli_case_free(&c);
   return rc;

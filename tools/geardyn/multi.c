@@ -2,7 +2,7 @@
  * re-entrant): the paper's study of `geardyn demo` (standard and HCR) and `geardyn sweep
  * --torques` (one case per torque). Every case is validated before the output folder
  * exists; each writes LABEL/{sweep.csv, summary.json, sweep.png/.svg,
- * sweep_root_stress.png/.svg} and all together compare.png/.svg.
+ * sweep_root_stress.png/.svg} (cli_write_sweep_outputs) and all together compare.png/.svg.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <string.h>
 
@@ -10,52 +10,17 @@
 
 void cli_sweep_runs_free(cli_sweep_run *runs, size_t n) {
   for (size_t i = 0; i < n; ++i) {
+    gd_sweep_summary_destroy(&runs[i].summary);
     gd_sweep_result_destroy(&runs[i].r);
     cli_case_free(&runs[i].c);
   }
 }
 
-static gd_status write_case(const cli_sweep_run *run, const char *label, gd_outdir *od, int plots,
-                            gd_error *err) {
-  char name[GD_CONFIG_NAME_SIZE + 32], path[GD_CONFIG_PATH_SIZE];
-  cli_format(name, sizeof name, "%s/sweep.csv", label);
-  gd_status st = cli_outdir_path(od, name, path, sizeof path, err);
-  if (st == GD_OK) {
-    st = gd_write_sweep_csv(path, run->r, err);
-  }
-  cli_format(name, sizeof name, "%s/summary.json", label);
-  if (st == GD_OK) {
-    st = cli_outdir_path(od, name, path, sizeof path, err);
-  }
-  if (st == GD_OK) {
-    st = gd_write_sweep_summary(path, &run->c.cfg, run->c.pair, run->c.model, run->r, run->run_time,
-                                err);
-  }
-  cli_format(name, sizeof name, "%s/sweep", label);
-  if (st == GD_OK && plots) {
-    st = cli_outdir_path(od, name, path, sizeof path, err);
-    if (st == GD_OK) {
-      char title[2 * GD_CONFIG_NAME_SIZE];
-      cli_format(title, sizeof title, "%s (%s)", run->c.cfg.name, label);
-      st = gd_plot_sweep(path, title, run->r, err);
-    }
-  }
-  cli_format(name, sizeof name, "%s/sweep_root_stress", label);
-  if (st == GD_OK && plots) {
-    st = cli_outdir_path(od, name, path, sizeof path, err);
-    if (st == GD_OK) {
-      char title[2 * GD_CONFIG_NAME_SIZE + 32];
-      cli_format(title, sizeof title, "%s (%s): max tooth-root stress", run->c.cfg.name, label);
-      st = gd_plot_sweep_root_stress(path, title, run->r, err);
-    }
-  }
-  return st;
-}
-
 static gd_status write_all(const cli_sweep_run *runs, const cli_case_spec *specs, size_t n,
                            const char *compare_title, int plots, gd_outdir *od, gd_error *err) {
   for (size_t i = 0; i < n; ++i) {
-    const gd_status st = write_case(&runs[i], specs[i].label, od, plots, err);
+    const gd_status st = cli_write_sweep_outputs(od, specs[i].label, &runs[i].c, runs[i].r,
+                                                 runs[i].summary, runs[i].run_time, plots, err);
     if (st != GD_OK) {
       return st;
     }
@@ -133,6 +98,9 @@ int cli_multi_sweep(const cli_args *a, const char *file, const cli_case_spec *sp
     return GD_EXIT_INTERRUPTED;
   }
   for (size_t i = 0; i < n && rc == GD_EXIT_OK; ++i) {
+    if (runs[i].st == GD_OK) {
+      runs[i].st = gd_sweep_summarize(runs[i].r, &runs[i].summary, &runs[i].err);
+    }
     if (runs[i].st != GD_OK) {
       gd_error_prefix(&runs[i].err, "%s case '%s': ", what, specs[i].label);
       rc = cli_outdir_fail(&od, &runs[i].err);
@@ -152,22 +120,13 @@ int cli_multi_sweep(const cli_args *a, const char *file, const cli_case_spec *sp
     return rc;
   }
   for (size_t i = 0; i < n; ++i) {
-    cli_print_sweep_summary(stdout, specs[i].label, &runs[i].c, runs[i].r, runs[i].run_time);
+    cli_print_sweep_summary(stdout, specs[i].label, &runs[i].c, runs[i].r, runs[i].summary,
+                            runs[i].run_time);
     printf("\n");
   }
   return GD_EXIT_OK;
 }
 
-double cli_max_kv(const gd_point *pts, unsigned n, double *speed) {
-  double kv = 0.0, w = 0.0;
-  for (unsigned i = 0; pts != NULL && i < n; ++i) {
-    if (pts[i].dynamic_factor > kv) {
-      kv = pts[i].dynamic_factor;
-      w = pts[i].pinion_speed;
-    }
-  }
-  if (speed != NULL) {
-    *speed = w;
-  }
-  return kv;
+double cli_max_kv(const gd_sweep_summary *s, gd_sweep_direction d) {
+  return s->dir[d].run ? s->dir[d].max_dynamic_factor : 0.0;
 }
