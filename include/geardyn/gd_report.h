@@ -61,6 +61,12 @@ gd_status gd_write_root_stress_csv(const char *path, const gd_track_point *pts, 
 gd_status gd_write_ste_revolution_csv(const char *path, const gd_mesh_state *states,
                                       size_t n_cycles, size_t per_cycle, int z1, gd_error *err);
 
+/** spectrum.csv: mesh_order,frequency_Hz,dte_amplitude_um — n_bins amplitudes amp (m) of
+ *  gd_spectrum over a record of record_cycles mesh cycles (bin j is mesh order
+ *  j / record_cycles); mesh_frequency in Hz. */
+gd_status gd_write_spectrum_csv(const char *path, const double *amp, size_t n_bins,
+                                unsigned record_cycles, double mesh_frequency, gd_error *err);
+
 /** Streaming writer of time.csv: time_s,mesh_phase,deflection_um,dte_um,te_um,force_N,
  *  stiffness_N_per_m,contact (contact: flank | loss | back). */
 typedef struct gd_timecsv gd_timecsv;
@@ -84,11 +90,34 @@ gd_status gd_timecsv_close(gd_timecsv **w, gd_error *err);
 char *gd_info_json(const gd_config *cfg, const gd_pair *pair, const gd_iso6336 *iso,
                    const gd_model *model);
 
+/** info.json: the gd_info_json document, written atomically. */
+gd_status gd_write_info_json(const char *path, const gd_config *cfg, const gd_pair *pair,
+                             const gd_iso6336 *iso, const gd_model *model, gd_error *err);
+
+/** One steady-state point as `geardyn simulate` reports it (all borrowed). */
+typedef struct {
+  const gd_point *point;
+  const gd_steady_params *steady; /**< how it was run (settle, record, samples per cycle) */
+  const double *dte_harmonics;    /**< DTE amplitude at mesh orders 1 … n_harmonics, m */
+  size_t n_harmonics;
+  double run_time_s;
+} gd_point_report;
+
+/** JSON text (malloc'd, caller frees; NULL on failure) of point.json: name, source, the
+ *  point's values in engineering units, the run's cycles, steps and time and the DTE mesh
+ *  harmonics (keys in docs/output.md). cfg and model may be NULL (null values). */
+char *gd_point_json(const gd_config *cfg, const gd_model *model, const gd_point_report *pr);
+/** point.json: the gd_point_json document, written atomically. */
+gd_status gd_write_point_json(const char *path, const gd_config *cfg, const gd_model *model,
+                              const gd_point_report *pr, gd_error *err);
+
 /** summary.json of a sweep: inputs echoed with units, derived values, jumps, peaks,
- *  hysteresis band, run time (s). */
+ *  hysteresis band, per-direction maxima and contact-loss ranges (from `summary`, the
+ *  gd_sweep_summarize of r), run time (s). */
 gd_status gd_write_sweep_summary(const char *path, const gd_config *cfg, const gd_pair *pair,
                                  const gd_model *model, const gd_sweep_result *r,
-                                 double run_time_s, gd_error *err);
+                                 const gd_sweep_summary *summary, double run_time_s,
+                                 gd_error *err);
 
 /* ---- plots --------------------------------------------------------------------------- */
 /** True if PLplot has its cairo devices (plplot-driver-cairo; geardyn draws with
@@ -104,9 +133,9 @@ void gd_plot_warm_up(void);
 
 /** sweep.png + sweep.svg from a path without extension ("out/sweep"): K_v against speed
  *  (rpm), up and down in two colours, main resonance and its 0.5/1.5/2 multiples marked,
- *  contact-loss ranges shaded. */
+ *  contact-loss ranges shaded (summary->loss_any; summary: the gd_sweep_summarize of r). */
 gd_status gd_plot_sweep(const char *path_noext, const char *title, const gd_sweep_result *r,
-                        gd_error *err);
+                        const gd_sweep_summary *summary, gd_error *err);
 
 /** Comparison of K_v curves of several sweeps (e.g. standard vs HCR), one colour each,
  *  up solid / down dashed. */
