@@ -89,6 +89,11 @@ typedef struct {
   double te;            /**< e(t), m */
   double force;         /**< F, N */
   double stiffness;     /**< k(p), N/m */
+  double window_phase;  /**< unwrapped mesh phase at which k (and friction) were evaluated:
+                             mesh_phase kept inside the phase window, 1e-9 cycles inside its
+                             ends (gd_model_set_phase_window); mesh_phase without a window.
+                             At a breakpoint it names the side of the jump that force and
+                             stiffness belong to (the root-stress tracker uses it). */
   gd_contact contact;
   double friction_moment1; /**< M_f1, N·m (0 without friction) */
   double friction_moment2; /**< M_f2, N·m */

@@ -19,8 +19,9 @@
  * At the phases where a pair enters (frac p = 0) or leaves (frac p = frac ε_α) the set of
  * pairs and k jump; the mesh force of the model at such an instant belongs to one side of
  * the jump (the integrator's phase window, gd_model_set_phase_window). The functions below
- * take the stiffness k that F was computed with and pick the side whose Σ k_j matches it,
- * so that a sample or step end exactly at a jump is shared consistently.
+ * take the phase at which the model evaluated k (gd_model_obs.window_phase, 1e-9 cycles
+ * inside the window) and, within 1e-7 cycles of an entry / exit, evaluate the pairs there,
+ * so that a sample or step end exactly at a jump is shared as the force was.
  * The per-unit-load stress of each gear is tabulated over the age once at creation
  * (GD_ROOT_TRACK_NODES nodes, linear interpolation, relative error below 1e-7 for the
  * paper pair): evaluation costs a few multiplications per pair, no allocation.
@@ -65,19 +66,23 @@ void gd_root_track_destroy(gd_root_track **t);
 double gd_root_track_contact_ratio(const gd_root_track *t);
 
 /** The pairs in contact at mesh phase `phase` (any real, wrapped) for the mesh force F
- *  (N) computed with the mesh stiffness `stiffness` (N/m; <= 0 or NaN: no side selection at
- *  a jump). Fills out[0 … n−1] (at least GD_ROOT_TRACK_MAX_PAIRS entries), newest pair
- *  first, and returns n. Pure, no allocation. */
-int gd_root_track_pairs(const gd_root_track *t, double phase, double force, double stiffness,
+ *  (N). `window_phase` is the phase at which the model evaluated the stiffness of F
+ *  (gd_model_obs.window_phase): within 1e-7 cycles of a pair entry / exit the pairs are
+ *  those at window_phase, the side of the jump F belongs to; elsewhere, or if window_phase
+ *  is more than 1e-7 cycles from phase (e.g. NaN), those at phase. Pass phase itself
+ *  without a model: a phase exactly at a jump then counts as after it. Fills out[0 … n−1]
+ *  (at least GD_ROOT_TRACK_MAX_PAIRS entries), newest pair first, and returns n. Pure, no
+ *  allocation. */
+int gd_root_track_pairs(const gd_root_track *t, double phase, double window_phase, double force,
                         gd_root_pair_load *out);
 
 /** Largest root stress of any pinion tooth and of any gear tooth at one instant (the max
  *  over the pairs of gd_root_track_pairs), Pa. Pure, no allocation. */
-void gd_root_track_max(const gd_root_track *t, double phase, double force, double stiffness,
+void gd_root_track_max(const gd_root_track *t, double phase, double window_phase, double force,
                        double *sigma_pinion, double *sigma_gear);
 
-/** Same as gd_root_track_max for an observation of the model (obs->mesh_phase, force,
- *  stiffness). */
+/** Same as gd_root_track_max for an observation of the model (obs->mesh_phase,
+ *  window_phase, force). */
 void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, double *sigma_pinion,
                            double *sigma_gear);
 
@@ -88,15 +93,16 @@ void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, doub
 double gd_root_track_entry_phase(double phase);
 
 /** Root stress (Pa) of the tracked pinion tooth [0] and the tracked gear tooth [1] at mesh
- *  phase `phase` (unwrapped) for the force F computed with stiffness k. The tracked teeth
- *  are the two teeth of the pair that enters contact at the mesh phase `entry_phase`
+ *  phase `phase` (unwrapped) for the force F, from the pairs of gd_root_track_pairs (at a
+ *  jump the side given by window_phase; 0 for a tooth not in contact on that side). The
+ *  tracked teeth are the two teeth of the pair that enters contact at the mesh phase `entry_phase`
  *  (unwrapped; e.g. the first integer phase of a record): in the lumped model the pinion
  *  tooth meets the mesh again every z1 mesh cycles and the gear tooth every z2, so the
  *  pinion tooth is the pair of age a1 = (p − entry_phase) mod z1 while a1 < ε_α (0
  *  otherwise: the tooth is out of mesh), the gear tooth the pair of age
  *  a2 = (p − entry_phase) mod z2. Pure, no allocation. */
-void gd_root_track_tracked(const gd_root_track *t, double entry_phase, double phase, double force,
-                           double stiffness, double sigma[2]);
+void gd_root_track_tracked(const gd_root_track *t, double entry_phase, double phase,
+                           double window_phase, double force, double sigma[2]);
 
 /** Root stress (Pa) of the pinion [0] and gear [1] tooth of a pair of age `age` (in
  *  [0, ε_α]) carrying the normal load `load` (N), evaluated exactly with

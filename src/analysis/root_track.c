@@ -13,18 +13,15 @@
  *  spacing is ~0.01 mm of roll for the paper pair and the linear interpolation error of the
  *  smooth σ/F curves stays below 1e-7 relative (tests/unit/test_root_track.c). */
 #define GD_ROOT_TRACK_NODES 2048
-/** Guard inside a side of a jump, mesh cycles: the same 1e-9 as the model's phase window
- *  (src/dynamics/model.c GD_PHASE_WINDOW_GUARD), so the side chosen here is evaluated where
- *  the integrator evaluated k. */
-#define GD_ROOT_SIDE_GUARD 1e-9
-/** A phase within this distance (mesh cycles) of a pair entry / exit is resolved to one side
- *  of the jump: far above the roundoff of unwrapped phases (~1e-12 over 1e4 cycles) and the
- *  window guard, far below a sample spacing (1/8 cycle at least). */
+/** A phase within this distance (mesh cycles) of a pair entry / exit is evaluated at the
+ *  model's window phase, i.e. on the side of the jump the force belongs to: far above the
+ *  roundoff of unwrapped phases (~1e-12 over 1e4 cycles) and the model's window guard
+ *  (1e-9, GD_PHASE_WINDOW_GUARD), far below a sample spacing (1/8 cycle at least). A window
+ *  phase farther than this from the phase is not one of the model's and is ignored. */
 #define GD_ROOT_SIDE_NEAR 1e-7
 
 struct gd_root_track {
   const gd_stiffness *stiffness; /**< borrowed */
-  int resolves_pairs;            /**< gd_stiffness_pair_stiffness >= 0 */
   gd_contact_path path;
   gd_root_section section[2];
   double eps;                       /**< ε_α */
@@ -78,7 +75,6 @@ gd_status gd_root_track_create(const gd_pair *pair, const gd_stiffness *stiffnes
   t->stiffness = stiffness;
   t->teeth[GD_PINION] = (double)gd_pair_get_params(pair)->gear[GD_PINION].teeth;
   t->teeth[GD_GEAR] = (double)gd_pair_get_params(pair)->gear[GD_GEAR].teeth;
-  t->resolves_pairs = gd_stiffness_pair_stiffness(stiffness, 0.5) >= 0.0;
   gd_status st = gd_contact_path_init(pair, &t->path, err);
   for (int i = 0; i < 2 && st == GD_OK; ++i) {
     st = gd_root_section_compute(pair, i, &t->section[i], err);
@@ -132,24 +128,19 @@ static double cyclic_distance(double a, double b) {
   return d < 0.5 ? d : 1.0 - d;
 }
 
-/* Wrapped phase at which the pairs are evaluated: frac(phase), moved to the side of a pair
- * entry / exit whose Σ k_j is closest to the stiffness k the force was computed with. */
-static double evaluation_phase(const gd_root_track *t, double phase, double k) {
+/* Wrapped phase at which the pairs are evaluated: frac(phase), or near a pair entry / exit
+ * frac(window_phase), the side of the jump where the model evaluated k and F (elsewhere the
+ * two differ by at most the window guard at a kink of k, and the phase itself is kept). */
+static double evaluation_phase(const gd_root_track *t, double phase, double window_phase) {
   const double w = gd_phase_wrap(phase);
-  if (!t->resolves_pairs || !(k > 0.0)) {
+  if (!(fabs(window_phase - phase) <= GD_ROOT_SIDE_NEAR)) { /* also NaN: not a window phase */
     return w;
   }
   const double jumps[2] = {0.0, t->exit_phase};
   for (int i = 0; i < 2; ++i) {
-    if (cyclic_distance(w, jumps[i]) > GD_ROOT_SIDE_NEAR) {
-      continue;
+    if (cyclic_distance(w, jumps[i]) <= GD_ROOT_SIDE_NEAR) {
+      return gd_phase_wrap(window_phase);
     }
-    const double wl = gd_phase_wrap(jumps[i] - GD_ROOT_SIDE_GUARD);
-    const double wr = gd_phase_wrap(jumps[i] + GD_ROOT_SIDE_GUARD);
-    double weight[GD_ROOT_TRACK_MAX_PAIRS], kl, kr;
-    pair_weights(t, wl, weight, &kl);
-    pair_weights(t, wr, weight, &kr);
-    return fabs(kl - k) <= fabs(kr - k) ? wl : wr;
   }
   return w;
 }
@@ -166,9 +157,9 @@ static double unit_stress(const gd_root_track *t, int i, double age) {
   return (1.0 - u) * t->g[i][n] + u * t->g[i][n + 1];
 }
 
-int gd_root_track_pairs(const gd_root_track *t, double phase, double force, double stiffness,
+int gd_root_track_pairs(const gd_root_track *t, double phase, double window_phase, double force,
                         gd_root_pair_load *out) {
-  const double w = evaluation_phase(t, phase, stiffness);
+  const double w = evaluation_phase(t, phase, window_phase);
   double weight[GD_ROOT_TRACK_MAX_PAIRS], total = 0.0;
   const int n = pair_weights(t, w, weight, &total);
   const double f = force > 0.0 ? force : 0.0; /* working flank only */
@@ -184,11 +175,11 @@ int gd_root_track_pairs(const gd_root_track *t, double phase, double force, doub
   return n;
 }
 
-void gd_root_track_max(const gd_root_track *t, double phase, double force, double stiffness,
+void gd_root_track_max(const gd_root_track *t, double phase, double window_phase, double force,
                        double *sigma_pinion, double *sigma_gear) {
   double s1 = 0.0, s2 = 0.0;
   if (force > 0.0) {
-    const double w = evaluation_phase(t, phase, stiffness);
+    const double w = evaluation_phase(t, phase, window_phase);
     double weight[GD_ROOT_TRACK_MAX_PAIRS], total = 0.0;
     const int n = pair_weights(t, w, weight, &total);
     for (int j = 0; j < n; ++j) {
@@ -204,12 +195,13 @@ void gd_root_track_max(const gd_root_track *t, double phase, double force, doubl
 
 void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, double *sigma_pinion,
                            double *sigma_gear) {
-  gd_root_track_max(t, obs->mesh_phase, obs->force, obs->stiffness, sigma_pinion, sigma_gear);
+  gd_root_track_max(t, obs->mesh_phase, obs->window_phase, obs->force, sigma_pinion,
+                    sigma_gear);
 }
 
 /** Largest distance (mesh cycles) between the age of the tracked tooth computed from the
- *  phase and the age of the pair found for it: covers the side guard (1e-9) and the
- *  roundoff of unwrapped phases. */
+ *  phase and the age of the pair found for it: covers the model's window guard (1e-9, the
+ *  window phase near a jump) and the roundoff of unwrapped phases. */
 #define GD_ROOT_TRACK_AGE_TOL 1e-6
 
 /** Phases within this distance (mesh cycles) below an integer count as that integer when
@@ -218,15 +210,15 @@ void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, doub
 
 double gd_root_track_entry_phase(double phase) { return ceil(phase - GD_ROOT_TRACK_ENTRY_TOL); }
 
-void gd_root_track_tracked(const gd_root_track *t, double entry_phase, double phase, double force,
-                           double stiffness, double sigma[2]) {
+void gd_root_track_tracked(const gd_root_track *t, double entry_phase, double phase,
+                           double window_phase, double force, double sigma[2]) {
   sigma[GD_PINION] = 0.0;
   sigma[GD_GEAR] = 0.0;
   if (!(force > 0.0)) {
     return;
   }
   gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
-  const int n = gd_root_track_pairs(t, phase, force, stiffness, pl);
+  const int n = gd_root_track_pairs(t, phase, window_phase, force, pl);
   const double d = phase - entry_phase;
   for (int i = 0; i < 2; ++i) {
     const double z = t->teeth[i];

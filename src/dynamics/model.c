@@ -435,6 +435,7 @@ void gd_model_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->te = q.te;
   obs->dte = q.x - q.te;
   obs->stiffness = q.k;
+  obs->window_phase = q.pk;
   obs->contact = m->contact;
   obs->force = m->load_dependent
                    ? model_force_load_dependent(m, &q)

@@ -448,6 +448,7 @@ void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->te = q.te;
   obs->dte = q.x - q.te;
   obs->stiffness = q.kw_sum;
+  obs->window_phase = q.pk;
   obs->contact = summary(m->pairs, &q);
   double load[GD_MODEL_MAX_SLOTS];
   obs->force = pairs_force(m, &q, &f_flank, load);

@@ -23,6 +23,9 @@
 #define REL_EXACT 1e-12
 /* Linear interpolation of the σ/F tables (GD_ROOT_TRACK_NODES = 2048 over ε_α). */
 #define REL_TABLE 1e-7
+/* How far inside its phase window the model evaluates k (GD_PHASE_WINDOW_GUARD,
+ * src/dynamics/model.c): the window phase of a state exactly at a jump. */
+#define WINDOW_GUARD 1e-9
 
 typedef struct {
   gd_pair *pair;
@@ -71,7 +74,7 @@ static void test_shares(void **state) {
     for (int i = 0; i < 1000; ++i) {
       const double p = 3.0 + ((double)i + 0.37) / 1000.0; /* avoid the exact jumps */
       gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
-      const int n = gd_root_track_pairs(f.track, p, 1000.0, -1.0, pl);
+      const int n = gd_root_track_pairs(f.track, p, p, 1000.0, pl);
       assert_int_equal(n, gd_stiffness_pairs_in_contact(f.stiffness, p));
       double sum = 0.0, ksum = 0.0;
       for (int j = 0; j < n; ++j) {
@@ -99,7 +102,7 @@ static void test_shares(void **state) {
   for (int i = 0; i < 200; ++i) {
     const double p = ((double)i + 0.5) / 200.0;
     gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
-    const int n = gd_root_track_pairs(f.track, p, 1000.0, 3e8, pl);
+    const int n = gd_root_track_pairs(f.track, p, p, 1000.0, pl);
     assert_int_equal(n, p < fe ? (int)floor(eps) + 1 : (int)floor(eps));
     for (int j = 0; j < n; ++j) {
       assert_rel(pl[j].share, 1.0 / (double)n, 1e-15, "equal share");
@@ -120,10 +123,10 @@ static void test_positions(void **state) {
   const double ra1 = g->gear[GD_PINION].tip_radius, ra2 = g->gear[GD_GEAR].tip_radius;
   const double len = g->center_distance * sin(g->operating_pressure_angle);
   gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
-  /* phase 0 with the two-pair stiffness: the new pair at the SAP (r2 = r_a2), the old one
-   * at age 1; the side selection evaluates 1e-9 cycle inside the two-pair side, which moves
-   * s by 1e-9 p_b (1.2e-11 m), hence the 1e-9 tolerances */
-  const int n = gd_root_track_pairs(f.track, 0.0, 1.0, gd_stiffness_eval(f.stiffness, 0.0), pl);
+  /* phase 0 seen from the window that starts there (the two-pair side): the new pair at
+   * the SAP (r2 = r_a2), the old one at age 1; the window phase is 1e-9 cycle inside, which
+   * moves s by 1e-9 p_b (1.2e-11 m), hence the 1e-9 tolerances */
+  const int n = gd_root_track_pairs(f.track, 0.0, WINDOW_GUARD, 1.0, pl);
   assert_int_equal(n, 2);
   assert_rel(pl[0].radius[GD_GEAR], ra2, 1e-9, "gear tip at entry");
   assert_rel(pl[0].position, len - sqrt(ra2 * ra2 - rb2 * rb2), 1e-9, "s_SAP");
@@ -160,27 +163,29 @@ static void test_static_equals_iso_method_b(void **state) {
   assert_rel(sig[GD_PINION], s0[GD_PINION], REL_EXACT, "pinion at r_en1");
   assert_int_equal(gd_root_track_stress_exact(f.track, fe, fs, sig, &err), GD_OK);
   assert_rel(sig[GD_GEAR], s0[GD_GEAR], REL_EXACT, "gear at r_en2");
-  /* the maximum over the cycle of σ(F = F_s), phases on a fine grid plus the two jumps with
-   * the single-pair stiffness (the one-sided limits of the single-pair zone) */
-  const double k1 = gd_stiffness_eval(f.stiffness, 0.5 * (fe + 1.0));
+  /* the maximum over the cycle of σ(F = F_s), phases on a fine grid plus the two jumps seen
+   * from the single-pair window (the one-sided limits of the single-pair zone) */
   double mx[2] = {0.0, 0.0};
   for (int i = 0; i <= 20000; ++i) {
     const double p = 7.0 + (double)i / 20000.0;
     double a, b;
-    gd_root_track_max(f.track, p, fs, gd_stiffness_eval(f.stiffness, p), &a, &b);
+    gd_root_track_max(f.track, p, p, fs, &a, &b);
     mx[0] = fmax(mx[0], a);
     mx[1] = fmax(mx[1], b);
   }
   double a, b;
-  gd_root_track_max(f.track, 8.0, fs, k1, &a, &b); /* left of the entry: age 1⁻ alone */
+  /* left of the entry: age 1⁻ alone; right of the exit: age fe⁺ alone */
+  gd_root_track_max(f.track, 8.0, 8.0 - WINDOW_GUARD, fs, &a, &b);
   mx[0] = fmax(mx[0], a);
-  gd_root_track_max(f.track, 7.0 + fe, fs, k1, &a, &b); /* right of the exit: age fe⁺ alone */
+  gd_root_track_max(f.track, 7.0 + fe, 7.0 + fe + WINDOW_GUARD, fs, &a, &b);
   mx[1] = fmax(mx[1], b);
   assert_rel(mx[0], s0[0], REL_TABLE, "max pinion root stress over the cycle");
   assert_rel(mx[1], s0[1], REL_TABLE, "max gear root stress over the cycle");
-  /* the same instants with the two-pair stiffness are the other side: the load is shared */
-  gd_root_track_max(f.track, 8.0, fs, gd_stiffness_eval(f.stiffness, 0.0), &a, &b);
+  /* the same instants from the two-pair windows are the other side: the load is shared */
+  gd_root_track_max(f.track, 8.0, 8.0 + WINDOW_GUARD, fs, &a, &b);
   assert_true(a < 0.75 * s0[0]);
+  gd_root_track_max(f.track, 7.0 + fe, 7.0 + fe - WINDOW_GUARD, fs, &a, &b);
+  assert_true(b < 0.75 * s0[1]);
   release(&f);
 }
 
@@ -194,7 +199,7 @@ static void test_table_and_flank(void **state) {
   for (int i = 0; i < 997; ++i) {
     const double p = 11.0 + ((double)i + 0.123) / 997.0;
     gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
-    const int n = gd_root_track_pairs(f.track, p, 20000.0, -1.0, pl);
+    const int n = gd_root_track_pairs(f.track, p, p, 20000.0, pl);
     for (int j = 0; j < n; ++j) {
       double ex[2];
       assert_int_equal(gd_root_track_stress_exact(f.track, pl[j].age, pl[j].load, ex, &err), GD_OK);
@@ -209,15 +214,137 @@ static void test_table_and_flank(void **state) {
   assert_true(worst < REL_TABLE);
   /* contact loss and back-flank contact (F <= 0) load no working flank */
   double a = 1.0, b = 1.0;
-  gd_root_track_max(f.track, 0.3, -5000.0, 1e8, &a, &b);
+  gd_root_track_max(f.track, 0.3, 0.3, -5000.0, &a, &b);
   assert_true(a == 0.0 && b == 0.0);
   gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
-  const int n = gd_root_track_pairs(f.track, 0.3, 0.0, 1e8, pl);
+  const int n = gd_root_track_pairs(f.track, 0.3, 0.3, 0.0, pl);
   for (int j = 0; j < n; ++j) {
     assert_true(pl[j].sigma[0] == 0.0 && pl[j].sigma[1] == 0.0 && pl[j].load == 0.0);
   }
   assert_int_equal(gd_root_track_create(NULL, f.stiffness, NULL, &err), GD_EINVAL);
   release(&f);
+}
+
+/* Root stress expected for the tooth that entered at entry_phase, at the state of a model
+ * observation, from the pairs on the side of the jump where the model evaluated k (its
+ * window phase): the pairs of ages frac(window_phase) + j < ε_α share F in proportion to
+ * their stiffness (equally for a model without pairs), and the tooth is the pair whose age
+ * is phase − entry_phase (0 if no pair on that side has it). Independent of the tracker's
+ * tables: gd_root_track_stress_exact at the pair's age and load. */
+static void expected_tracked(const fixture *f, const gd_model_obs *o, double entry_phase,
+                             double sigma[2]) {
+  const double eps = gd_root_track_contact_ratio(f->track);
+  const double w = o->window_phase - floor(o->window_phase);
+  double k[GD_ROOT_TRACK_MAX_PAIRS], ksum = 0.0;
+  int n = 0;
+  for (double a = w; a < eps; a += 1.0, ++n) {
+    const double kj = gd_stiffness_pair_stiffness(f->stiffness, a);
+    k[n] = kj >= 0.0 ? kj : 1.0; /* −1: the model does not resolve pairs */
+    ksum += k[n];
+  }
+  sigma[GD_PINION] = 0.0;
+  sigma[GD_GEAR] = 0.0;
+  const double age = o->mesh_phase - entry_phase;
+  for (int j = 0; j < n; ++j) {
+    if (fabs(w + (double)j - age) < 1e-6) {
+      gd_error err;
+      assert_int_equal(
+          gd_root_track_stress_exact(f->track, w + (double)j, o->force * k[j] / ksum, sigma, &err),
+          GD_OK);
+    }
+  }
+}
+
+/* The tracked teeth at a pair entry and at a pair exit, observed from the model on both
+ * sides of the jump (the windows that end and that start there, as the steady-state runner
+ * sets them): the tracker takes the side from the observation's window phase, so the
+ * stress is the one of the pair loads on that side. With the rectangular iso6336 model k
+ * and F jump there; with a constant table the pair count alone changes (one pair carries F
+ * on the single-pair side, two share it on the other), which the tracker could not tell
+ * from the stiffness. */
+static void test_sides_from_model_window(void **state) {
+  (void)state;
+  gd_test_const_table tab;
+  const char *models[2] = {"iso6336", "table"};
+  for (int mi = 0; mi < 2; ++mi) {
+    fixture f;
+    make(&f, models[mi], 0.0, mi == 1 ? &tab : NULL);
+    gd_model *m = NULL;
+    gd_error err;
+    const gd_model_params mp = gd_test_model_params();
+    assert_int_equal(gd_model_create(f.pair, f.stiffness, &mp, &m, &err), GD_OK);
+    const double eps = gd_root_track_contact_ratio(f.track), fe = eps - floor(eps);
+    const double n_entry = 6.0;
+    /* at the entry n_entry the tooth of entry n_entry − 1 is at age 1 (it carries F alone
+     * just before), the tooth of entry n_entry at age 0; at the exit n_entry + fe the tooth
+     * of entry n_entry − 1 leaves (age ε_α) */
+    const struct {
+      double phase, lo, mid, hi;
+    } jumps[2] = {{n_entry, n_entry - 1.0 + fe, n_entry, n_entry + fe},
+                  {n_entry + fe, n_entry, n_entry + fe, n_entry + 1.0}};
+    for (int ji = 0; ji < 2; ++ji) {
+      /* the state exactly at the jump (phase0 = the jump, t = 0: no rounding of the phase) */
+      assert_int_equal(gd_model_set_operating_point(m, 3000.0 * GD_TEST_RPM, jumps[ji].phase),
+                       GD_OK);
+      double y[GD_MODEL_DIM];
+      gd_model_static_state(m, y);
+      gd_model_sync_contact(m, 0.0, y);
+      double tracked[2][2][2]; /* [side][tooth][gear] */
+      for (int side = 0; side < 2; ++side) {
+        if (side == 0) {
+          gd_model_set_phase_window(m, jumps[ji].lo, jumps[ji].mid);
+        } else {
+          gd_model_set_phase_window(m, jumps[ji].mid, jumps[ji].hi);
+        }
+        gd_model_obs o;
+        gd_model_observe(m, 0.0, y, &o);
+        assert_true(o.mesh_phase == jumps[ji].phase);
+        assert_true(side == 0 ? o.window_phase < o.mesh_phase : o.window_phase > o.mesh_phase);
+        assert_true(fabs(o.window_phase - o.mesh_phase) <= 2.0 * WINDOW_GUARD);
+        assert_true(o.force > 0.0);
+        for (int tooth = 0; tooth < 2; ++tooth) {
+          const double entry = n_entry - 1.0 + (double)tooth;
+          double got[2], want[2];
+          gd_root_track_tracked(f.track, entry, o.mesh_phase, o.window_phase, o.force, got);
+          expected_tracked(&f, &o, entry, want);
+          for (int g = 0; g < 2; ++g) {
+            if (want[g] == 0.0) {
+              if (got[g] != 0.0) {
+                fail_msg("%s, %s, %s side, tooth of entry %g, gear %d: got %.9g, want 0",
+                         models[mi], ji == 0 ? "entry" : "exit", side == 0 ? "left" : "right",
+                         entry, g, got[g]);
+              }
+            } else {
+              assert_rel(got[g], want[g], REL_TABLE, "tracked tooth on the window's side");
+            }
+            tracked[side][tooth][g] = got[g];
+          }
+        }
+        /* the sweep's maximum over the pairs from the same observation (rounded differently:
+         * F w_j / Σw there, F (w_j / Σw) in the pairs) */
+        double mx[2];
+        gd_root_track_observe(f.track, &o, &mx[GD_PINION], &mx[GD_GEAR]);
+        for (int g = 0; g < 2; ++g) {
+          const double t = fmax(tracked[side][0][g], tracked[side][1][g]);
+          if (!(mx[g] >= t * (1.0 - REL_EXACT))) {
+            fail_msg("%s: max %.17g below the tracked %.17g", models[mi], mx[g], t);
+          }
+        }
+      }
+      /* the two sides differ for one of the teeth (iso6336: the pair entering or leaving;
+       * its mate keeps k_pair x), so the test sees which side the tracker took */
+      for (int g = 0; g < 2; ++g) {
+        int differ = 0;
+        for (int tooth = 0; tooth < 2; ++tooth) {
+          const double l = tracked[0][tooth][g], r = tracked[1][tooth][g];
+          differ |= fabs(l - r) > 0.1 * fmax(l, r);
+        }
+        assert_true(differ);
+      }
+    }
+    gd_model_destroy(&m);
+    release(&f);
+  }
 }
 
 int main(void) {
@@ -226,6 +353,7 @@ int main(void) {
       cmocka_unit_test(test_positions),
       cmocka_unit_test(test_static_equals_iso_method_b),
       cmocka_unit_test(test_table_and_flank),
+      cmocka_unit_test(test_sides_from_model_window),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
