@@ -65,10 +65,19 @@ typedef int (*gd_sample_fn)(const gd_model_obs *obs, void *ctx);
  *  *phase0 (updated to the final unwrapped phase, so a following point continues the mesh).
  *  If sample is non-NULL it gets every uniform sample of the recorded cycles, and if dte is
  *  non-NULL it receives record_cycles·samples_per_cycle DTE samples (m) — the caller
- *  allocates them. Numerical failure → status with time, step and state in err. */
+ *  allocates them. The root stresses of out come from a tracker built for the call
+ *  (gd_root_track_create on the model's pair and stiffness; NaN if that fails). Numerical
+ *  failure → status with time, step and state in err. */
 gd_status gd_steady_state(gd_model *m, const gd_steady_params *sp, double pinion_speed,
                           double *y, double *phase0, gd_sample_fn sample, void *sample_ctx,
                           double *dte, gd_point *out, gd_error *err);
+/** Same as gd_steady_state with the caller's root-stress tracker (borrowed; built on the
+ *  model's pair and stiffness, e.g. the one its sample callback also uses, so that it is
+ *  built once): root NULL leaves out->max_root_stress_* NaN. */
+gd_status gd_steady_state_root(gd_model *m, const gd_steady_params *sp,
+                               const gd_root_track *root, double pinion_speed, double *y,
+                               double *phase0, gd_sample_fn sample, void *sample_ctx,
+                               double *dte, gd_point *out, gd_error *err);
 
 /** One-sided amplitude spectrum of a uniformly sampled real signal (FFTW r2c), mean removed.
  *  amp must hold n/2 + 1 values; amp[j] is the amplitude at j·fs/n. */

@@ -362,9 +362,10 @@ gd_status gd_steady_run(gd_model *m, gd_ode *ode, const gd_steady_params *sp,
   return GD_OK;
 }
 
-gd_status gd_steady_state(gd_model *m, const gd_steady_params *sp, double pinion_speed,
-                          double *y, double *phase0, gd_sample_fn sample, void *sample_ctx,
-                          double *dte, gd_point *out, gd_error *err) {
+gd_status gd_steady_state_root(gd_model *m, const gd_steady_params *sp,
+                               const gd_root_track *root, double pinion_speed, double *y,
+                               double *phase0, gd_sample_fn sample, void *sample_ctx,
+                               double *dte, gd_point *out, gd_error *err) {
   if (m == NULL || sp == NULL || y == NULL || phase0 == NULL || out == NULL) {
     return gd_error_set(err, GD_EINVAL, "gd_steady_state: NULL argument");
   }
@@ -375,10 +376,18 @@ gd_status gd_steady_state(gd_model *m, const gd_steady_params *sp, double pinion
   if (st != GD_OK) {
     return st;
   }
-  gd_root_track *root = gd_steady_root_track(m);
   st = gd_steady_run(m, ode, sp, root, pinion_speed, y, phase0, sample, sample_ctx, dte, out,
                      err);
-  gd_root_track_destroy(&root);
   gd_ode_destroy(&ode);
+  return st;
+}
+
+gd_status gd_steady_state(gd_model *m, const gd_steady_params *sp, double pinion_speed,
+                          double *y, double *phase0, gd_sample_fn sample, void *sample_ctx,
+                          double *dte, gd_point *out, gd_error *err) {
+  gd_root_track *root = m != NULL ? gd_steady_root_track(m) : NULL;
+  const gd_status st = gd_steady_state_root(m, sp, root, pinion_speed, y, phase0, sample,
+                                            sample_ctx, dte, out, err);
+  gd_root_track_destroy(&root);
   return st;
 }

@@ -1,4 +1,4 @@
-/* Private: steady-state runner shared by gd_steady_state and the sweep (which reuses one
+/* Private: steady-state runner shared by gd_steady_state(_root) and the sweep (which reuses one
  * integrator workspace for all its points). SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef GD_STEADY_IMPL_H
 #define GD_STEADY_IMPL_H

@@ -466,8 +466,8 @@ static gd_status run(cli_case *c, const cli_args *a, sim_buffers *b, gd_outdir *
   gd_model_sync_contact(c->model, 0.0, y);
   double phase = 0.0;
   const double t0 = cli_now();
-  st = gd_steady_state(c->model, sp, cli_rpm_to_rad_s(a->speed_rpm), y, &phase, on_sample,
-                       &b->samples, b->dte, pt, err);
+  st = gd_steady_state_root(c->model, sp, b->root, cli_rpm_to_rad_s(a->speed_rpm), y, &phase,
+                            on_sample, &b->samples, b->dte, pt, err);
   *run_time = cli_now() - t0;
   gd_error close_err;
   gd_error_clear(&close_err);
