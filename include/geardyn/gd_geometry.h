@@ -14,6 +14,10 @@ extern "C" {
 
 enum { GD_PINION = 0, GD_GEAR = 1 };
 
+/** "pinion" for GD_PINION, "gear" otherwise: the name of a gear index in messages and
+ *  output keys (static storage). */
+const char *gd_gear_name(int gear);
+
 /** Material of both gears (same material for pinion and gear). */
 typedef struct {
   double youngs_modulus; /**< E, Pa */

@@ -52,7 +52,7 @@ gd_status gd_root_track_stress_exact(const gd_root_track *t, double age, double 
     gd_status st = gd_root_section_stress(&t->section[i], r[i], load, &sigma[i], err);
     if (st != GD_OK) {
       gd_error_prefix(err, "root stress of the %s at roll position %.6g mesh cycles: ",
-                      i == GD_PINION ? "pinion" : "gear", age);
+                      gd_gear_name(i), age);
       return st;
     }
   }

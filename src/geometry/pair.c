@@ -12,7 +12,7 @@ static const double GD_PI = 3.14159265358979323846;
 /** Metres → millimetres, for messages only. */
 static const double GD_MM_PER_M = 1e3;
 
-const char *gd_gear_name(int i) { return i == GD_PINION ? "pinion" : "gear"; }
+const char *gd_gear_name(int gear) { return gear == GD_PINION ? "pinion" : "gear"; }
 
 double gd_disc_inertia(double density, double face_width, double mean_diameter,
                        double bore_diameter) {

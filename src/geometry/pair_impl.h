@@ -30,9 +30,6 @@ struct gd_pair {
   gd_check checks[GD_PAIR_MAX_CHECKS];
 };
 
-/** Gear names for messages, indexed by GD_PINION / GD_GEAR. */
-const char *gd_gear_name(int i);
-
 /** Validates the raw inputs (teeth, module, face width, material, coefficients, bore).
  *  Returns GD_EGEOMETRY with a message naming the key and the value (mm in messages). */
 gd_status gd_pair_validate_params(const gd_pair_params *p, gd_error *err);

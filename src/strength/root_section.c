@@ -85,7 +85,7 @@ gd_status gd_root_section_compute(const gd_pair *pair, int gear, gd_root_section
   s.H = 2.0 / z * (GD_PI / 2.0 - s.E / m) - GD_PI / 3.0;
   gd_status st = solve_theta(s.G, s.H, z, &s.theta, err);
   if (st != GD_OK) {
-    gd_error_prefix(err, "%s: ", gd_strength_gear_name(gear));
+    gd_error_prefix(err, "%s: ", gd_gear_name(gear));
     return st;
   }
   const double ct = cos(s.theta);
@@ -96,7 +96,7 @@ gd_status gd_root_section_compute(const gd_pair *pair, int gear, gd_root_section
     return gd_error_set(err, GD_EGEOMETRY,
                         "%s: degenerate critical root section (s_Fn = %.6g mm, rho_F = %.6g "
                         "mm, height = %.6g mm)",
-                        gd_strength_gear_name(gear), s.s_Fn * GD_STRENGTH_MM_PER_M,
+                        gd_gear_name(gear), s.s_Fn * GD_STRENGTH_MM_PER_M,
                         s.rho_F * GD_STRENGTH_MM_PER_M, s.section_height * GD_STRENGTH_MM_PER_M);
   }
   s.module = m;

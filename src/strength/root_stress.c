@@ -39,9 +39,6 @@ static const double GD_BENDING_FACTOR = 6.0;
 
 static const double GD_PI = 3.14159265358979323846;
 
-const char *gd_strength_gear_name(int gear) { return gear == GD_GEAR ? "gear" : "pinion"; }
-
-
 gd_status gd_root_section_factors(const gd_root_section *sec, double load_radius,
                                   gd_root_stress_factors *out, gd_error *err) {
   if (sec == NULL || out == NULL) {

@@ -13,7 +13,4 @@
 /** mm per m, for error messages only. */
 #define GD_STRENGTH_MM_PER_M 1e3
 
-/** "pinion" / "gear" for messages. */
-const char *gd_strength_gear_name(int gear);
-
 #endif /* GD_STRENGTH_IMPL_H */

@@ -335,7 +335,7 @@ static gd_status plot_root(const cli_case *c, const sim_samples *s, double rpm, 
       }
       ys[g * ne + e] = y;
       cli_format(names[g * ne + e], sizeof names[0], "%s, engagement %ld",
-                 g == 0 ? "pinion" : "gear", s->rows[start[e]].engagement);
+                 gd_gear_name((int)g), s->rows[start[e]].engagement);
       labels[g * ne + e] = names[g * ne + e];
     }
   }
