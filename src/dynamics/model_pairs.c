@@ -475,6 +475,7 @@ void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->te = q.te;
   obs->dte = q.x - q.te;
   obs->stiffness = q.kw_sum;
+  obs->window_phase = q.pk;
   obs->contact = summary(m->pairs, &q);
   gd_pair_loads load;
   obs->force = pairs_force(m, &q, &load);

@@ -55,7 +55,8 @@ typedef struct {
 
 static int keep_root_rows(sim_samples *s, const gd_model_obs *obs) {
   gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
-  const int n = gd_root_track_pairs(s->root, obs->mesh_phase, obs->force, obs->stiffness, pl);
+  const int n =
+      gd_root_track_pairs(s->root, obs->mesh_phase, obs->window_phase, obs->force, pl);
   for (int j = 0; j < n; ++j) {
     if (s->n_rows == s->cap_rows) {
       const size_t cap = s->cap_rows > 0 ? 2u * s->cap_rows : 1024u;
@@ -264,7 +265,7 @@ static gd_status plot_root(const cli_case *c, const sim_samples *s, double rpm, 
       }
       ys[g * ne + e] = y;
       cli_format(names[g * ne + e], sizeof names[0], "%s, engagement %ld",
-                 g == 0 ? "pinion" : "gear", s->rows[start[e]].engagement);
+                 gd_gear_name((int)g), s->rows[start[e]].engagement);
       labels[g * ne + e] = names[g * ne + e];
     }
   }
@@ -395,8 +396,8 @@ static gd_status run(cli_case *c, const cli_args *a, sim_buffers *b, gd_outdir *
   gd_model_sync_contact(c->model, 0.0, y);
   double phase = 0.0;
   const double t0 = cli_now();
-  st = gd_steady_state(c->model, sp, cli_rpm_to_rad_s(a->speed_rpm), y, &phase, on_sample,
-                       &b->samples, b->dte, pt, err);
+  st = gd_steady_state_root(c->model, sp, b->root, cli_rpm_to_rad_s(a->speed_rpm), y, &phase,
+                            on_sample, &b->samples, b->dte, pt, err);
   *run_time = cli_now() - t0;
   gd_error close_err;
   gd_error_clear(&close_err);
