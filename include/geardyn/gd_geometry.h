@@ -71,6 +71,12 @@ typedef struct {
   double gear_ratio;               /**< u = z2 / z1, - */
   double tip_clearance[2];         /**< radial clearance between tip of [i] and root of
                                         the mate: a_w − r_a,i − r_f,mate, m */
+  /* Line of action T1T2 (T_i the tangency points on the base circles): */
+  double line_length;  /**< |T1T2| = a_w sin α_w, m */
+  double tip_reach[2]; /**< T_i → contact point of the tip of gear i, √(r_a,i² − r_b,i²), m */
+  double sap_distance; /**< T1 → start of active profile (where the gear tip contacts):
+                            line_length − tip_reach[GD_GEAR], m; the end of the path is
+                            sap_distance + path_of_contact */
 } gd_pair_geom;
 
 typedef enum { GD_CHECK_WARNING = 1, GD_CHECK_ERROR = 2 } gd_check_level;

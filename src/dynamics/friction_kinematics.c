@@ -19,12 +19,11 @@ gd_status gd_contact_path_init(const gd_pair *pair, gd_contact_path *out, gd_err
   }
   const gd_pair_geom *g = gd_pair_get_geom(pair);
   const gd_pair_params *pp = gd_pair_get_params(pair);
-  const double ra2 = g->gear[GD_GEAR].tip_radius;
   const double rb2 = g->gear[GD_GEAR].base_radius;
   out->rb1 = g->gear[GD_PINION].base_radius;
   out->rb2 = rb2;
-  out->line_length = g->center_distance * sin(g->operating_pressure_angle);
-  out->s_start = out->line_length - sqrt(ra2 * ra2 - rb2 * rb2);
+  out->line_length = g->line_length;
+  out->s_start = g->sap_distance;
   out->s_end = out->s_start + g->path_of_contact;
   out->s_pitch = out->rb1 * tan(g->operating_pressure_angle);
   out->base_pitch = g->base_pitch;

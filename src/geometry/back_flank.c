@@ -20,11 +20,7 @@ double gd_pair_back_offset(const gd_pair *pair) {
   const double aw = g->operating_pressure_angle;
   const double alpha = pp->pressure_angle;
   const double rb1 = g->gear[GD_PINION].base_radius;
-  const double rb2 = g->gear[GD_GEAR].base_radius;
-  const double ra2 = g->gear[GD_GEAR].tip_radius;
-  const double line = g->center_distance * sin(aw);
-  const double s_sap = line - sqrt(ra2 * ra2 - rb2 * rb2);
-  const double a_p = (rb1 * tan(aw) - s_sap) / g->base_pitch;
+  const double a_p = (rb1 * tan(aw) - g->sap_distance) / g->base_pitch;
   double sw[2];
   for (int i = 0; i < 2; ++i) {
     const double z = (double)pp->gear[i].teeth;

@@ -106,7 +106,7 @@ gd_status gd_pair_run_checks(gd_pair *pair, gd_error *err) {
   const gd_pair_params *p = &pair->params;
   const gd_pair_geom *g = &pair->geom;
   const double m = p->module;
-  const double t1t2 = g->center_distance * sin(g->operating_pressure_angle);
+  const double t1t2 = g->line_length;
 
   /* Errors, in the order a designer would fix them: tooth form, then the mesh. */
   for (int i = 0; i < 2; ++i) {
@@ -137,7 +137,7 @@ gd_status gd_pair_run_checks(gd_pair *pair, gd_error *err) {
   for (int i = 0; i < 2; ++i) {
     const int mate = 1 - i;
     const gd_gear_geom *gm = &g->gear[mate];
-    const double reach = sqrt(gm->tip_radius * gm->tip_radius - gm->base_radius * gm->base_radius);
+    const double reach = g->tip_reach[mate];
     if (reach > t1t2) {
       return gd_error_set(err, GD_EGEOMETRY,
                           "%s.addendum_coeff: %s: involute interference: the %s tip (d_a = "

@@ -118,6 +118,10 @@ gd_status gd_pair_create(const gd_pair_params *params, gd_pair **out, gd_error *
   }
   /* Path of contact g_α = √(r_a1² − r_b1²) + √(r_a2² − r_b2²) − a_w sin α_w (DIN 3960). */
   g->path_of_contact = tip_len[GD_PINION] + tip_len[GD_GEAR] - t1t2;
+  g->line_length = t1t2;
+  g->tip_reach[GD_PINION] = tip_len[GD_PINION];
+  g->tip_reach[GD_GEAR] = tip_len[GD_GEAR];
+  g->sap_distance = t1t2 - tip_len[GD_GEAR];
   g->contact_ratio = g->path_of_contact / g->base_pitch;
 
   for (int i = 0; i < 2; ++i) {
