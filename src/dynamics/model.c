@@ -62,16 +62,27 @@ static gd_status model_init_friction(gd_model *m, const gd_friction_params *fp,
  * r_b2 F(p) + M_f2(p, F(p)); T2 is the cycle mean of that (docs/theory.md "Friction"). */
 static void model_balance_load(gd_model *m) {
   const double t1 = m->params.torque;
+  const double eps = gd_friction_path(m->friction)->contact_ratio;
   double sum = 0.0;
   for (int i = 0; i < GD_BALANCE_SAMPLES; ++i) {
     const double p = ((double)i + 0.5) / (double)GD_BALANCE_SAMPLES;
+    /* the stiffness shares of the pairs do not depend on F: looked up once per sample, the
+     * pair loads then formed as gd_friction_eval forms them (same values) */
+    double weight[GD_FRICTION_MAX_PAIRS], load[GD_FRICTION_MAX_PAIRS];
+    double total = 0.0;
+    const int n = gd_stiffness_pair_weights(m->stiffness, p, eps, (int)ceil(eps), weight, &total);
     double f = t1 / m->rb1;
-    gd_friction_eval_result fr;
-    for (int k = 0; k < GD_BALANCE_SWEEPS; ++k) {
-      gd_friction_eval(m->friction, p, m->speed, f, &fr);
-      f = (t1 - fr.moment1) / m->rb1;
+    gd_friction_eval_result fr = {0.0, 0.0, 0.0, 0};
+    for (int k = 0; k <= GD_BALANCE_SWEEPS; ++k) {
+      const double per_weight = f / total;
+      for (int j = 0; j < n; ++j) {
+        load[j] = weight[j] * per_weight;
+      }
+      gd_friction_eval_loads(m->friction, p, m->speed, load, n, &fr);
+      if (k < GD_BALANCE_SWEEPS) {
+        f = (t1 - fr.moment1) / m->rb1;
+      }
     }
-    gd_friction_eval(m->friction, p, m->speed, f, &fr);
     sum += m->rb2 * f + fr.moment2;
   }
   m->load_torque2 = sum / (double)GD_BALANCE_SAMPLES;
