@@ -84,3 +84,4 @@ solver:
   method: dopri5               # dopri5 (Dormand-Prince 5(4)) | dop853 (8(5,3))
   rtol: 1.0e-8
   atol: 1.0e-12                # on the states: rotations in rad, rates in rad/s
+  # pi_beta: 0.04              # optional; default: the method's (dopri5 0.04, dop853 0)

@@ -35,6 +35,12 @@ typedef struct {
   void *ctx; /**< passed to every callback, borrowed */
 } gd_ode_system;
 
+/** gd_ode_params.pi_beta: use the method's reference value (DOPRI5 0.04, DOP853 0). */
+#define GD_ODE_PI_BETA_METHOD (-1.0)
+/** Largest admissible pi_beta: Hairer's DOPRI5 and DOP853 stop with "CURIOUS INPUT FOR
+ *  BETA" above 0.2; it keeps alpha = 1/(q+1) − w·beta > 0 for both (0.05 and 0.085). */
+#define GD_ODE_PI_BETA_MAX 0.2
+
 /** Integration parameters; every tolerance is named (no hidden constants). */
 typedef struct {
   const char *method;   /**< stepper name, "dopri5" or "dop853" (NULL = "dopri5") */
@@ -46,9 +52,16 @@ typedef struct {
   double event_tol;     /**< time tolerance for locating events, 0 = automatic
                              (4·DBL_EPSILON·|t| + 1e-12·h, see docs/solver.md) */
   unsigned long max_steps; /**< per gd_ode_advance call, 0 = unlimited */
+  /** Exponent beta of the previous error in the PI step-size controller, in
+   *  [0, GD_ODE_PI_BETA_MAX]; alpha = 1/(q+1) − w·beta follows (w: the method's weight,
+   *  docs/solver.md). 0 = the plain I controller (SciPy's RK45 and DOP853);
+   *  GD_ODE_PI_BETA_METHOD = the method's reference value. Note that 0 is a real value here,
+   *  not "automatic": start from gd_ode_params_default(), not from a zeroed struct. */
+  double pi_beta;
 } gd_ode_params;
 
-/** Defaults: dopri5, rtol 1e-8, atol 1e-12, automatic h_init/h_min/event_tol. */
+/** Defaults: dopri5, rtol 1e-8, atol 1e-12, automatic h_init/h_min/event_tol, the method's
+ *  own pi_beta (GD_ODE_PI_BETA_METHOD). */
 gd_ode_params gd_ode_params_default(void);
 
 /** Statistics since the last gd_ode_stats_reset (or creation). */

@@ -38,6 +38,9 @@ static gd_status apply_defaults(gd_config *cfg, gd_error *err) {
   gd_loc loc = {GD_LABEL_SCHEMA, 0, NULL};
   for (size_t i = 0; i < n; i++) {
     if (schema[i].def == NULL) {
+      if (schema[i].type == GD_KEY_REAL) {
+        memcpy((char *)cfg + schema[i].offset, &schema[i].absent, sizeof(double));
+      }
       continue;
     }
     yaml_document_t doc;

@@ -90,6 +90,7 @@ static const char default_yaml[] =
     "solver:\n"
     "  method: dopri5               # dopri5 (Dormand-Prince 5(4)) | dop853 (8(5,3))\n"
     "  rtol: 1.0e-8\n"
-    "  atol: 1.0e-12                # on the states: rotations in rad, rates in rad/s\n";
+    "  atol: 1.0e-12                # on the states: rotations in rad, rates in rad/s\n"
+    "  # pi_beta: 0.04              # optional; default: the method's (dopri5 0.04, dop853 0)\n";
 
 const char *gd_config_default_yaml(void) { return default_yaml; }

@@ -58,6 +58,9 @@ typedef struct {
   size_t offset;    /**< into gd_config (unused for DIRECTIONS, CHOICE/STORE_NONE) */
   size_t size;      /**< STRING, PATH, CHOICE/STORE_NAME: buffer size */
   const char *doc;  /**< meaning, for docs/input.md */
+  /** REAL with def NULL: the value stored when the key is absent or null (0 unless the
+   *  field gives 0 a meaning of its own, e.g. solver.pi_beta's GD_ODE_PI_BETA_METHOD). */
+  double absent;
 } gd_config_key;
 
 /** The schema: *n entries (never more than GD_CONFIG_MAX_KEYS). */

@@ -42,13 +42,13 @@ static const gd_choice relief_shapes[] = {
 
 /* A real key: range [lo_kind lo, hi hi_kind] in the input unit. */
 #define REAL(key, unit, scale, def, lk, lo, hi, hk, field, doc) \
-  {key, GD_KEY_REAL, unit, scale, def, lk, hk, lo, hi, NULL, GD_STORE_NONE, OFF(field), 0, doc}
+  {key, GD_KEY_REAL, unit, scale, def, lk, hk, lo, hi, NULL, GD_STORE_NONE, OFF(field), 0, doc, 0}
 #define INT(key, def, lo, field, doc) \
-  {key, GD_KEY_INT, "-", GD_ONE, def, I, N, lo, 0, NULL, GD_STORE_NONE, OFF(field), 0, doc}
+  {key, GD_KEY_INT, "-", GD_ONE, def, I, N, lo, 0, NULL, GD_STORE_NONE, OFF(field), 0, doc, 0}
 #define UINT(key, def, lo, field, doc) \
-  {key, GD_KEY_UINT, "-", GD_ONE, def, I, N, lo, 0, NULL, GD_STORE_NONE, OFF(field), 0, doc}
+  {key, GD_KEY_UINT, "-", GD_ONE, def, I, N, lo, 0, NULL, GD_STORE_NONE, OFF(field), 0, doc, 0}
 #define CHOICE(key, def, choices, store, offset, size, doc) \
-  {key, GD_KEY_CHOICE, "-", GD_ONE, def, N, N, 0, 0, choices, store, offset, size, doc}
+  {key, GD_KEY_CHOICE, "-", GD_ONE, def, N, N, 0, 0, choices, store, offset, size, doc, 0}
 
 /* The gear keys, once for the pinion (index 0) and once for the gear (index 1). */
 #define GEAR_KEYS(sec, idx, teeth_def, who)                                                   \
@@ -88,11 +88,11 @@ static const gd_choice relief_shapes[] = {
        "Cumulative pitch deviation of each tooth of the " who " along the line of action, " \
        "first value = tooth 1 (the tooth that enters contact at mesh position 0); > 0 = "   \
        "flank set back (late, carries less), < 0 = early (carries more). Empty (none) or "  \
-       "exactly one value per tooth."}
+       "exactly one value per tooth.", 0}
 
 static const gd_config_key schema[] = {
     {"name", GD_KEY_STRING, "-", GD_ONE, "paper-table1", N, N, 0, 0, NULL, GD_STORE_NONE,
-     OFF(name), GD_CONFIG_NAME_SIZE, "Name of the case (titles, summary.json)."},
+     OFF(name), GD_CONFIG_NAME_SIZE, "Name of the case (titles, summary.json).", 0},
 
     REAL("pair.module_mm", "mm", GD_MM_TO_M, "4.0", X, 0, 0, N, pair.module,
          "Normal module m_n."),
@@ -135,7 +135,7 @@ static const gd_config_key schema[] = {
      GD_STORE_NONE, OFF(table_file), GD_CONFIG_PATH_SIZE,
      "CSV with the columns mesh_phase, stiffness_N_per_m (more columns ignored), e.g. the "
      "stiffness.csv of `geardyn stiffness`. Required when model is table, ignored "
-     "otherwise; relative to the input file's folder."},
+     "otherwise; relative to the input file's folder.", 0},
     CHOICE("mesh_stiffness.load_dependent", "false", booleans, GD_STORE_INT,
            OFF(load_dependent), 0,
            "potential_energy model: true makes the mesh force follow the static "
@@ -146,7 +146,7 @@ static const gd_config_key schema[] = {
      GD_STORE_NONE, OFF(torque_grid), 0,
      "Pinion torques of the load-dependent tables, > 0 and increasing, e.g. [100, 250, 500, "
      "1000, 2000]; empty = 0.2, 0.5, 1, 2, 4 x load.torque_Nm. load.torque_Nm is added if "
-     "missing."},
+     "missing.", 0},
 
     REAL("damping.ratio", "-", GD_ONE, "0.05", I, 0, 1, I, model.damping_ratio,
          "Damping ratio zeta of the mesh."),
@@ -188,7 +188,7 @@ static const gd_config_key schema[] = {
     {"sweep.directions", GD_KEY_DIRECTIONS, "-", GD_ONE, "[up, down]", N, N, 0, 0, NULL,
      GD_STORE_NONE, 0, 0,
      "Which sweeps to run: up, down or both (down alone starts at to_rpm from the static "
-     "state)."},
+     "state).", 0},
     UINT("sweep.settle_cycles", "200", 0, sweep.steady.settle_cycles,
          "Mesh cycles integrated and discarded at each speed before recording."),
     UINT("sweep.record_cycles", "100", 1, sweep.steady.record_cycles,
@@ -219,6 +219,13 @@ static const gd_config_key schema[] = {
     REAL("solver.atol", "-", GD_ONE, "1.0e-12", X, 0, 0, N, sweep.steady.ode.atol,
          "Absolute tolerance of the integrator on the model states (rotations in rad, rates "
          "in rad/s)."),
+    {"solver.pi_beta", GD_KEY_REAL, "-", GD_ONE, NULL, I, I, 0, GD_ODE_PI_BETA_MAX, NULL,
+     GD_STORE_NONE, OFF(sweep.steady.ode.pi_beta), 0,
+     "Exponent beta of the previous error in the PI step-size controller (alpha = 1/(q+1) - "
+     "w beta, docs/solver.md); 0 = the plain I controller of SciPy's solve_ivp. Optional: "
+     "absent (or null) = the method's reference value (0.04 for dopri5 as in Hairer's "
+     "DOPRI5, 0 for dop853).",
+     GD_ODE_PI_BETA_METHOD},
 };
 
 #undef OFF

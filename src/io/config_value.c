@@ -273,8 +273,7 @@ gd_status gd_config_convert(const gd_config_key *k, const yaml_document_t *doc,
     }
     /* An optional key set to null takes its "absent" meaning. */
     if (k->type == GD_KEY_REAL) {
-      double zero = 0.0;
-      memcpy(field(cfg, k->offset), &zero, sizeof zero);
+      memcpy(field(cfg, k->offset), &k->absent, sizeof k->absent);
     } else if (k->type == GD_KEY_PATH) {
       ((char *)field(cfg, k->offset))[0] = '\0';
     }

@@ -114,6 +114,9 @@ static void put_inputs(gd_json *b, json_t *root, const gd_config *cfg) {
               gd_json_str(b, sp->steady.ode.method != NULL ? sp->steady.ode.method : "dopri5"));
   gd_json_set(b, o, "rtol", gd_json_num(b, sp->steady.ode.rtol));
   gd_json_set(b, o, "atol", gd_json_num(b, sp->steady.ode.atol));
+  gd_json_set(b, o, "pi_beta",
+              sp->steady.ode.pi_beta == GD_ODE_PI_BETA_METHOD ? gd_json_null(b)
+                                                               : gd_json_num(b, sp->steady.ode.pi_beta));
 }
 
 static void put_derived(gd_json *b, json_t *root, const gd_pair *pair, const gd_model *model,

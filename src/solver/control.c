@@ -6,7 +6,8 @@
  * (1991) 533–554; Hairer, Nørsett & Wanner, Solving ODEs I, §II.4 (eq. 4.13 and the PI
  * variant). The constants (beta, w, safety, facmin, facmax) are those of each method's
  * reference code and live with the stepper (gd_ode_stepper_type.control): DOPRI5 beta =
- * 0.04, w = 0.75 (alpha = 0.17), DOP853 beta = 0 (alpha = 1/8). After a rejected step the
+ * 0.04, w = 0.75 (alpha = 0.17), DOP853 beta = 0 (alpha = 1/8); gd_ode_params.pi_beta can
+ * set another beta (0 = the I controller of SciPy's solve_ivp). After a rejected step the
  * step is not allowed to grow (Hairer: "no increase after a rejection"); on a rejection only
  * the current error is used.
  * SPDX-License-Identifier: GPL-3.0-or-later */
@@ -18,10 +19,10 @@
  *  (DOPRI5 and DOP853: FACOLD = max(ERR, 1e-4)); also the initial value. */
 #define GD_CONTROL_ERR_FLOOR 1.0e-4
 
-void gd_ode_control_init(gd_ode_control *c, const gd_ode_stepper_type *type) {
+void gd_ode_control_init(gd_ode_control *c, const gd_ode_stepper_type *type, double beta) {
   const gd_ode_control_consts *k = &type->control;
-  c->beta = k->beta;
-  c->alpha = 1.0 / (double)(type->error_order + 1) - k->beta_weight * k->beta;
+  c->beta = beta;
+  c->alpha = 1.0 / (double)(type->error_order + 1) - k->beta_weight * beta;
   c->safety = k->safety;
   c->facmin = k->facmin;
   c->facmax = k->facmax;

@@ -41,6 +41,7 @@ gd_ode_params gd_ode_params_default(void) {
   p.h_min = 0.0;
   p.event_tol = 0.0;
   p.max_steps = 0;
+  p.pi_beta = GD_ODE_PI_BETA_METHOD;
   return p;
 }
 
@@ -120,6 +121,16 @@ gd_status gd_ode_create(const gd_ode_system *sys, const gd_ode_params *params, g
                         "solver: h_init, h_max, h_min, event_tol must be finite and >= 0");
   }
 
+  /* exactly the sentinel, or a value in Hairer's range (a negative beta is not "off" here as
+   * in DOPRI5's WORK(5), where it means beta = 0: reject it instead of guessing) */
+  if (par.pi_beta != GD_ODE_PI_BETA_METHOD &&
+      !(par.pi_beta >= 0.0 && par.pi_beta <= GD_ODE_PI_BETA_MAX)) {
+    return gd_error_set(err, GD_EINVAL,
+                        "solver.pi_beta: %g must be in [0, %g] (or GD_ODE_PI_BETA_METHOD for "
+                        "the method's own value)",
+                        par.pi_beta, GD_ODE_PI_BETA_MAX);
+  }
+
   gd_ode *ode = calloc(1, sizeof *ode);
   if (ode == NULL) {
     return gd_error_set(err, GD_ENOMEM, "gd_ode_create: out of memory");
@@ -170,7 +181,8 @@ gd_status gd_ode_create(const gd_ode_system *sys, const gd_ode_params *params, g
   ode->type = type;
   ode->dim = n;
   ode->nev = m;
-  gd_ode_control_init(&ode->ctrl, type);
+  gd_ode_control_init(&ode->ctrl, type,
+                      par.pi_beta == GD_ODE_PI_BETA_METHOD ? type->control.beta : par.pi_beta);
   *out = ode;
   return GD_OK;
 }

@@ -21,7 +21,7 @@
 
 /** Step-size controller constants of one method (the defaults of its reference code). */
 typedef struct {
-  double beta;        /**< PI exponent of the previous error (0 = plain I controller) */
+  double beta;        /**< default PI exponent of the previous error (0 = plain I controller) */
   double beta_weight; /**< alpha = 1/(q+1) − beta_weight·beta */
   double safety;      /**< safety factor on the optimal step */
   double facmin;      /**< smallest ratio h_new / h */
@@ -91,8 +91,9 @@ typedef struct {
   double log_err_floor; /**< log of the floor of the remembered error */
 } gd_ode_control;
 
-/** Controller for a stepper: its constants and alpha from its error order. */
-void gd_ode_control_init(gd_ode_control *c, const gd_ode_stepper_type *type);
+/** Controller for a stepper: its constants except beta (the method's type->control.beta or
+ *  the user's gd_ode_params.pi_beta), alpha from its error order and beta. */
+void gd_ode_control_init(gd_ode_control *c, const gd_ode_stepper_type *type, double beta);
 /** Forgets the error history (after a discontinuity or gd_ode_forget_step). */
 void gd_ode_control_forget(gd_ode_control *c);
 /** Proposal after an accepted step (err <= 1); no growth if the previous try was rejected. */

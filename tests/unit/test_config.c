@@ -343,6 +343,29 @@ static void test_table_good(void **state) {
   tmp_cleanup(&t);
 }
 
+/* solver.pi_beta: absent or null is the method's own value (GD_ODE_PI_BETA_METHOD, not the
+ * 0 of other optional numbers: 0 is the I controller), a number is stored as given. */
+static void test_pi_beta_absent_is_method(void **state) {
+  (void)state;
+  gd_config d;
+  gd_config_default(&d);
+  assert_true(d.sweep.steady.ode.pi_beta == GD_ODE_PI_BETA_METHOD);
+  gd_config c;
+  gd_error err;
+  assert_int_equal(load_str("solver: {pi_beta: 0}\n", NULL, 0, &c, &err), GD_OK);
+  assert_true(c.sweep.steady.ode.pi_beta == 0.0);
+  gd_config_free(&c);
+  const char *ov[] = {"solver.pi_beta=0.08"};
+  assert_int_equal(load_str("solver: {pi_beta: 0}\n", ov, 1, &c, &err), GD_OK);
+  assert_true(c.sweep.steady.ode.pi_beta == 0.08);
+  gd_config_free(&c);
+  const char *ov_null[] = {"solver.pi_beta=null"};
+  assert_int_equal(load_str("solver: {pi_beta: 0}\n", ov_null, 1, &c, &err), GD_OK);
+  assert_true(c.sweep.steady.ode.pi_beta == GD_ODE_PI_BETA_METHOD);
+  assert_null(config_diff(&c, &d));
+  gd_config_free(&c);
+}
+
 /* docs/input.md carries the schema row of every key, verbatim. */
 static void test_docs_list_every_key(void **state) {
   (void)state;
@@ -403,7 +426,8 @@ int main(void) {
       cmocka_unit_test(test_defaults),          cmocka_unit_test(test_default_yaml_is_default),
       cmocka_unit_test(test_example_is_default_text), cmocka_unit_test(test_examples_load),
       cmocka_unit_test(test_unit_conversions),  cmocka_unit_test(test_overrides),
-      cmocka_unit_test(test_table_good),        cmocka_unit_test(test_docs_list_every_key),
+      cmocka_unit_test(test_table_good),        cmocka_unit_test(test_pi_beta_absent_is_method),
+      cmocka_unit_test(test_docs_list_every_key),
       cmocka_unit_test(test_schema_consistent), cmocka_unit_test(test_hcr_by_overrides),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

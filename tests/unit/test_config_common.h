@@ -98,6 +98,7 @@ static inline const char *config_diff(const gd_config *a, const gd_config *b) {
   GD_CMP(sweep.steady.ode.h_min);
   GD_CMP(sweep.steady.ode.event_tol);
   GD_CMP(sweep.steady.ode.max_steps);
+  GD_CMP(sweep.steady.ode.pi_beta);
 #undef GD_CMP
 #undef GD_CMPS
   return NULL;

@@ -52,6 +52,7 @@ static const bad_case bad_cases[] = {
     {"solver: {rtol: 0.5}\n", NULL, "pair.yaml:1: ", "solver.rtol", "in (0, 0.1)"},
     {"solver: {rtol: 0}\n", NULL, "pair.yaml:1: ", "solver.rtol", NULL},
     {"solver: {method: euler}\n", NULL, "pair.yaml:1: ", "solver.method", "got euler"},
+    {"solver: {pi_beta: -0.01}\n", NULL, "pair.yaml:1: ", "solver.pi_beta", "in [0, 0.2]"},
     {"name: \"\"\n", NULL, "pair.yaml:1: ", "name", "empty string"},
     {"name:\n", NULL, "pair.yaml:1: ", "name", NULL},
     /* scalar / mapping / sequence mismatches */
@@ -116,6 +117,7 @@ static const bad_case bad_cases[] = {
     {"", "mesh_stiffness.model=table", "--set mesh_stiffness.model=table: ",
      "mesh_stiffness.table_file", "required"},
     {"", "solver.atol=-1", "--set solver.atol=-1: ", "solver.atol", "> 0"},
+    {"", "solver.pi_beta=0.3", "--set solver.pi_beta=0.3: ", "solver.pi_beta", "got 0.3"},
     /* the file is checked before the overrides */
     {"gear:\n  teeth: 3\n", "gear.teeth=40", "pair.yaml:2: ", "gear.teeth", NULL},
 };

@@ -98,6 +98,7 @@ static void make_config(gd_config *cfg) {
   cfg->sweep.steady.ode.method = "dopri5";
   cfg->sweep.steady.ode.rtol = 1e-8;
   cfg->sweep.steady.ode.atol = 1e-12;
+  cfg->sweep.steady.ode.pi_beta = GD_ODE_PI_BETA_METHOD;
 }
 
 static void test_summary(void **state) {
@@ -182,6 +183,7 @@ static void test_summary(void **state) {
   assert_int_equal(json_array_size(dirs), 2);
   assert_string_equal(json_string_value(json_array_get(dirs, 1)), "down");
   assert_rel(num_at(root, "inputs.solver.rtol"), 1e-8);
+  assert_true(json_is_null(at(root, "inputs.solver.pi_beta"))); /* the method's own */
 
   assert_true(json_is_null(at(root, "derived.contact_ratio")));
   assert_rel(num_at(root, "derived.natural_frequency_Hz"), 1234.56789012);

@@ -8,19 +8,21 @@
 
 #include <cmocka.h>
 #include <math.h>
+#include <string.h>
 
 #include "unit/ode_test_problems.h"
 
 #define PI 3.14159265358979323846
 #define TWO_PI (2.0 * PI)
 
-/* Harmonic oscillator over `periods` periods at rtol = atol with `method`: max-norm error
- * at t_end (amplitude 1). */
-static double osc_error_method(const char *method, double rtol, double periods,
-                               gd_ode_stats *stats) {
+/* Harmonic oscillator over `periods` periods at rtol = atol with `method` and the
+ * controller's pi_beta: max-norm error at t_end (amplitude 1). */
+static double osc_error_beta(const char *method, double pi_beta, double rtol, double periods,
+                             gd_ode_stats *stats) {
   osc_ctx c = {.omega = 1.0};
   gd_ode_params p = gd_ode_params_default();
   p.method = method;
+  p.pi_beta = pi_beta;
   p.rtol = rtol;
   p.atol = rtol; /* states are O(1) */
   gd_ode *ode = osc_start(&c, &p);
@@ -37,6 +39,11 @@ static double osc_error_method(const char *method, double rtol, double periods,
   gd_ode_destroy(&ode);
   assert_null(ode);
   return e;
+}
+
+static double osc_error_method(const char *method, double rtol, double periods,
+                               gd_ode_stats *stats) {
+  return osc_error_beta(method, GD_ODE_PI_BETA_METHOD, rtol, periods, stats);
 }
 
 static double osc_error(double rtol, double periods, gd_ode_stats *stats) {
@@ -104,11 +111,13 @@ static int pulse_rhs(double t, const double *y, double *f, void *ctx) {
   return 0;
 }
 
-static void rejections_keep_state(const char *method, gd_ode_stats *stats, double *yend) {
+static void rejections_keep_state(const char *method, double pi_beta, gd_ode_stats *stats,
+                                  double *yend) {
   pulse_ctx c = {.amp = 1.0, .tc = 5.0, .w = 1e-2};
   const gd_ode_system sys = {.dim = 2, .rhs = pulse_rhs, .ctx = &c};
   gd_ode_params p = gd_ode_params_default();
   p.method = method;
+  p.pi_beta = pi_beta;
   p.rtol = 1e-9;
   p.atol = 1e-12;
   const double y0[2] = {0.0, 1.0};
@@ -138,8 +147,83 @@ static void test_rejections_keep_state(void **state) {
   (void)state;
   gd_ode_stats st;
   double y[2];
-  rejections_keep_state("dopri5", &st, y);
-  rejections_keep_state("dop853", &st, y);
+  rejections_keep_state("dopri5", GD_ODE_PI_BETA_METHOD, &st, y);
+  rejections_keep_state("dop853", GD_ODE_PI_BETA_METHOD, &st, y);
+}
+
+/* pi_beta = 0: the plain I controller h_new = h·clamp(0.9·err^(−1/5), 0.2, 10), no growth
+ * after a rejection — SciPy's RK45 rule. tests/unit/ode_dopri5_ref.py (the DOPRI5
+ * transcription with WORK(5) = beta = 0, i.e. EXPO1 = 0.2) gives for the oscillator over 10
+ * periods at rtol = atol: 1e-5 → 144 steps, 866 f, error 2.28354823e-4; 1e-7 → 366, 2198,
+ * 2.59377324e-6; 1e-9 → 924, 5546, 2.58375313e-8; 0 rejected; for the pulse problem
+ * (rtol 1e-9, atol 1e-12): 209 accepted, 13 rejected, 1334 f, y = (0.017724538516368672,
+ * 4.5399930173932924e-5). SciPy 1.10's RK45 with first_step = the same HINIT step takes
+ * the same 144, 366, 924 and 209 (+13 rejected) steps with errors and y equal to 8–9 digits
+ * (its f count is one lower: no HINIT evaluation when first_step is given); with its own
+ * initial step (RMS norms in select_initial_step, Hairer's HINIT uses sums: h1 larger by
+ * n^(1/10)) the oscillator counts are the same and the pulse takes 210 steps. The default
+ * controller (beta 0.04) takes more steps here: 154, 389, 979 (test_matches_hairer_dopri5). */
+static void test_pi_beta_zero_i_controller(void **state) {
+  (void)state;
+  const double rtols[] = {1e-5, 1e-7, 1e-9};
+  const unsigned long steps[] = {144, 366, 924};
+  const unsigned long nfev[] = {866, 2198, 5546};
+  const double errs[] = {2.28354823e-4, 2.59377324e-6, 2.58375313e-8};
+  for (size_t j = 0; j < 3; ++j) {
+    gd_ode_stats st;
+    const double e = osc_error_beta("dopri5", 0.0, rtols[j], 10.0, &st);
+    assert_int_equal(st.steps_accepted, steps[j]);
+    assert_int_equal(st.steps_rejected, 0);
+    assert_int_equal(st.rhs_evals, nfev[j]);
+    assert_true(fabs(e - errs[j]) <= 1e-4 * errs[j]);
+  }
+  gd_ode_stats st;
+  double y[2];
+  rejections_keep_state("dopri5", 0.0, &st, y);
+  assert_int_equal(st.steps_accepted, 209);
+  assert_int_equal(st.steps_rejected, 13);
+  assert_int_equal(st.rhs_evals, 1334);
+  assert_true(fabs(y[0] - 0.017724538516368672) <= 1e-12);
+  assert_true(fabs(y[1] - 4.5399930173932924e-5) <= 1e-15);
+  /* the method's own value, given explicitly, is the default run (bit for bit); dop853's
+   * own beta is 0, so 0 given explicitly is its default run */
+  gd_ode_stats s0, s1;
+  const double e0 = osc_error_method("dopri5", 1e-7, 10.0, &s0);
+  const double e1 = osc_error_beta("dopri5", 0.04, 1e-7, 10.0, &s1);
+  assert_true(e0 == e1);
+  assert_int_equal(s0.rhs_evals, s1.rhs_evals);
+  const double e8 = osc_error_method("dop853", 1e-8, 10.0, &s0);
+  const double e9 = osc_error_beta("dop853", 0.0, 1e-8, 10.0, &s1);
+  assert_true(e8 == e9);
+  assert_int_equal(s0.rhs_evals, s1.rhs_evals);
+}
+
+/* pi_beta outside [0, 0.2] (Hairer's DOPRI5/DOP853 limit), other than the sentinel, is
+ * GD_EINVAL naming the key. */
+static void test_pi_beta_validation(void **state) {
+  (void)state;
+  osc_ctx c = {.omega = 1.0};
+  const gd_ode_system sys = {.dim = 2, .rhs = osc_rhs, .ctx = &c};
+  const double bad[] = {-0.5, -1e-300, 0.2000001, NAN, INFINITY};
+  for (size_t j = 0; j < sizeof bad / sizeof bad[0]; ++j) {
+    gd_ode_params p = gd_ode_params_default();
+    p.pi_beta = bad[j];
+    gd_ode *ode = NULL;
+    gd_error err;
+    assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_EINVAL);
+    assert_null(ode);
+    assert_non_null(strstr(err.message, "solver.pi_beta"));
+  }
+  const double good[] = {GD_ODE_PI_BETA_METHOD, 0.0, 0.08, GD_ODE_PI_BETA_MAX};
+  for (size_t j = 0; j < sizeof good / sizeof good[0]; ++j) {
+    gd_ode_params p = gd_ode_params_default();
+    p.pi_beta = good[j];
+    gd_ode *ode = NULL;
+    gd_error err;
+    assert_int_equal(gd_ode_create(&sys, &p, &ode, &err), GD_OK);
+    gd_ode_destroy(&ode);
+  }
+  assert_true(gd_ode_params_default().pi_beta == GD_ODE_PI_BETA_METHOD);
 }
 
 /* Step-size memory: a second advance continues with the previous proposal (not hinit),
@@ -266,7 +350,7 @@ static void test_matches_hairer_dop853(void **state) {
   }
   gd_ode_stats st;
   double y[2];
-  rejections_keep_state("dop853", &st, y);
+  rejections_keep_state("dop853", GD_ODE_PI_BETA_METHOD, &st, y);
   assert_int_equal(st.steps_accepted, 54);
   assert_int_equal(st.steps_rejected, 14);
   assert_int_equal(st.rhs_evals, 804);
@@ -345,6 +429,8 @@ int main(void) {
       cmocka_unit_test(test_tolerance_proportionality),
       cmocka_unit_test(test_matches_hairer_dopri5),
       cmocka_unit_test(test_rejections_keep_state),
+      cmocka_unit_test(test_pi_beta_zero_i_controller),
+      cmocka_unit_test(test_pi_beta_validation),
       cmocka_unit_test(test_step_memory_and_h_init),
       cmocka_unit_test(test_hinit_first_step_accepted),
       cmocka_unit_test(test_dop853_tolerance_proportionality),
