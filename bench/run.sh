@@ -2,7 +2,8 @@
 # geardyn benchmark against SciPy (see bench/README.md). Usage: bash bench/run.sh BUILD_DIR
 #  (a) the same reduced sweep in geardyn and in bench/scipy_model.py (solve_ivp RK45), same
 #      tolerance: K_v point by point (must agree within 1 %), speed ratio, steps per mesh
-#      cycle, ns per right-hand-side evaluation;
+#      cycle, ns per right-hand-side evaluation; geardyn also with --set solver.pi_beta=0
+#      (SciPy's I step-size controller): its steps, K_v and the like-for-like ratio;
 #  (b) wall time of `geardyn demo` (the full study) against the 10 s target;
 #  (c) peak RSS of geardyn for two cycle counts (memory must not grow with cycles);
 #  (d) `geardyn demo` with the tooth-mechanics stiffness and Xu–Kahraman friction (lumped,
@@ -70,27 +71,41 @@ echo "== (a) sweep ${FROM}..${TO} rpm, $POINTS points up and down, settle $SETTL
 # geardyn's run is short (~0.3 s) next to SciPy's (~1.5 min), so one other process on the
 # shared machine can double it: run it GD_RUNS times (identical results) and take the median
 # of the wall times and of the compute times (summary.json run_time_s).
-WALLS=(); COMPS=()
-for ((i = 1; i <= GD_RUNS; i++)); do
-  t0=$(now)
-  if ! "$GD" sweep "$CASE" "${SWEEP_SET[@]}" --out "$TMP/gd" --quiet > "$TMP/gd.stdout"; then
-    echo "bench: geardyn sweep failed" >&2; exit 2
-  fi
-  t1=$(now)
-  WALLS+=("$(elapsed "$t0" "$t1")")
-  COMPS+=("$("$PY" -c 'import json,sys; print(json.load(open(sys.argv[1]))["run_time_s"])' "$TMP/gd/summary.json")")
-done
 median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-T_GD=$(median "${WALLS[@]}")
-T_GD_RUN=$(median "${COMPS[@]}")
+gd_runs() {  # $1 = output dir, then extra --set arguments -> WALLS, COMPS, T_MED, T_MED_RUN
+  local out=$1; shift
+  WALLS=(); COMPS=()
+  for ((i = 1; i <= GD_RUNS; i++)); do
+    t0=$(now)
+    if ! "$GD" sweep "$CASE" "${SWEEP_SET[@]}" "$@" --out "$out" --quiet > "$out.stdout"; then
+      echo "bench: geardyn sweep $* failed" >&2; exit 2
+    fi
+    t1=$(now)
+    WALLS+=("$(elapsed "$t0" "$t1")")
+    COMPS+=("$("$PY" -c 'import json,sys; print(json.load(open(sys.argv[1]))["run_time_s"])' "$out/summary.json")")
+  done
+  T_MED=$(median "${WALLS[@]}")
+  T_MED_RUN=$(median "${COMPS[@]}")
+}
+gd_runs "$TMP/gd"
+T_GD=$T_MED; T_GD_RUN=$T_MED_RUN
 echo "geardyn, $GD_RUNS runs: wall ${WALLS[*]} s (median $T_GD); compute ${COMPS[*]} s (median $T_GD_RUN)"
+# The same sweep with SciPy's step-size controller (solver.pi_beta = 0: the plain I
+# controller of solve_ivp's RK45 instead of Hairer's PI controller, docs/solver.md), for a
+# like-for-like-controller ratio next to the default one.
+gd_runs "$TMP/gd_i" --set solver.pi_beta=0
+T_GD_I=$T_MED; T_GD_I_RUN=$T_MED_RUN
+echo "geardyn --set solver.pi_beta=0, $GD_RUNS runs: wall ${WALLS[*]} s (median $T_GD_I); compute ${COMPS[*]} s (median $T_GD_I_RUN)"
 echo "SciPy solve_ivp(RK45) running (about a minute or two) ..."
 "$PY" "$HERE/scipy_model.py" sweep --from-rpm "$FROM" --to-rpm "$TO" --points "$POINTS" \
   --settle "$SETTLE" --record "$RECORD" --set ramp="$RAMP" --csv "$TMP/scipy.csv" --json "$TMP/scipy.json" --quiet
 set +e
 "$PY" "$HERE/compare.py" --scipy-csv "$TMP/scipy.csv" --scipy-json "$TMP/scipy.json" \
   --geardyn-csv "$TMP/gd/sweep.csv" --geardyn-json "$TMP/gd/summary.json" \
-  --geardyn-seconds "$T_GD" --geardyn-compute-seconds "$T_GD_RUN" --table "$TMP/kv_compare.csv"
+  --geardyn-seconds "$T_GD" --geardyn-compute-seconds "$T_GD_RUN" --table "$TMP/kv_compare.csv" \
+  --alt-csv "$TMP/gd_i/sweep.csv" --alt-json "$TMP/gd_i/summary.json" \
+  --alt-seconds "$T_GD_I" --alt-compute-seconds "$T_GD_I_RUN" --alt-label "geardyn beta=0" \
+  --alt-note "SciPy's I controller: like for like"
 KV_STATUS=$?
 set -e
 if [ "$KV_STATUS" -ge 2 ]; then exit 2; fi
