@@ -56,7 +56,7 @@ cp "$SRC/tests/data/cli-base.yaml" base.yaml # shared with the other CLI tests
 # ---- help and version --------------------------------------------------------------------
 for h in help --help -h; do
   if run "geardyn $h" $h; then
-    for word in Usage demo info stiffness simulate sweep --set --out --quiet --json --speed \
+    for word in Usage demo info stiffness simulate sweep --set --out --quiet --no-plots --json --speed \
       --cycles "Exit status" "bad input" "numerical failure" "I/O failure"; do
       grep -qF -- "$word" "$T/out.txt" || bad "geardyn $h: no '$word' in the help"
     done
@@ -307,6 +307,20 @@ if errs:
     sys.exit("; ".join(errs))
 EOF
 fi
+
+# --no-plots: the same tables, no plot files (batch runs); info takes no such option
+W2="$T/sweep_noplots"
+if run "sweep --no-plots" sweep base.yaml --set sweep.points=12 --set sweep.from_rpm=500 \
+  --set sweep.to_rpm=6000 --set sweep.settle_cycles=20 --set sweep.record_cycles=10 \
+  --no-plots --out "$W2"; then
+  check "sweep --no-plots: same sweep.csv" cmp -s "$W/sweep.csv" "$W2/sweep.csv"
+  check "sweep --no-plots: summary.json" test -s "$W2/summary.json"
+  check "sweep --no-plots: no plot files" \
+    test -z "$(find "$W2" -name '*.png' -o -name '*.svg')"
+fi
+"$BIN" info base.yaml --no-plots >"$T/out.txt" 2>"$T/err.txt"
+check "info --no-plots is a usage error (exit 1)" test $? -eq 1
+check "info --no-plots message" grep -qF -- "--no-plots" "$T/err.txt"
 
 # ---- demo (tiny) -------------------------------------------------------------------------
 # HCR contact ratio by the closed form above with h_aP* = 1.21: 2.0811; standard: 1.7547.

@@ -1,7 +1,7 @@
 /* geardyn CLI — command-line argument parsing.
  *
  * Grammar: geardyn [COMMAND] [FILE] [OPTIONS], options anywhere after the command:
- *   --set KEY=VALUE (repeatable, applied in order), --out DIR, --quiet/-q, --json,
+ *   --set KEY=VALUE (repeatable, applied in order), --out DIR, --quiet/-q, --no-plots, --json,
  *   --speed RPM, --cycles N, --help/-h, --version/-V; "--opt=value" works as well as
  *   "--opt value"; "--" ends the options. Which command accepts which option is checked in
  *   main.c (the parser only records what was seen).
@@ -33,7 +33,7 @@ static const cli_option cli_options[] = {
     {"--quiet", "-q", CLI_OPT_QUIET, 0}, {"--json", NULL, CLI_OPT_JSON, 0},
     {"--speed", NULL, CLI_OPT_SPEED, 1}, {"--cycles", NULL, CLI_OPT_CYCLES, 1},
     {"--help", "-h", CLI_OPT_HELP, 0},   {"--version", "-V", 0, 0},
-    {"--torques", NULL, CLI_OPT_TORQUES, 1},
+    {"--torques", NULL, CLI_OPT_TORQUES, 1}, {"--no-plots", NULL, CLI_OPT_NO_PLOTS, 0},
 };
 
 #define CLI_N_OPTIONS (sizeof cli_options / sizeof cli_options[0])
@@ -162,6 +162,9 @@ static int apply_option(const cli_option *o, const char *value, cli_args *a) {
     return GD_EXIT_OK;
   case CLI_OPT_QUIET:
     a->quiet = 1;
+    return GD_EXIT_OK;
+  case CLI_OPT_NO_PLOTS:
+    a->no_plots = 1;
     return GD_EXIT_OK;
   case CLI_OPT_JSON:
     a->json = 1;

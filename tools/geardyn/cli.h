@@ -39,7 +39,8 @@ enum {
   CLI_OPT_SPEED = 1u << 4,
   CLI_OPT_CYCLES = 1u << 5,
   CLI_OPT_HELP = 1u << 6,
-  CLI_OPT_TORQUES = 1u << 7
+  CLI_OPT_TORQUES = 1u << 7,
+  CLI_OPT_NO_PLOTS = 1u << 8
 };
 
 /** Most torques of `sweep --torques` (one parallel case each). */
@@ -53,6 +54,7 @@ typedef struct {
   size_t n_sets;
   const char *out_dir; /**< --out DIR, NULL if not given */
   int quiet;           /**< --quiet / -q */
+  int no_plots;        /**< --no-plots */
   int json;            /**< --json */
   double speed_rpm;    /**< --speed RPM (> 0) */
   unsigned cycles;     /**< --cycles N (>= 1) */
@@ -118,8 +120,9 @@ void cli_format(char *buf, size_t size, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
-/** True if the plot devices exist; prints a one-time warning (unless quiet) otherwise. */
-int cli_plots_enabled(int quiet);
+/** True if plots are to be drawn: not --no-plots, and the plot devices exist (else a
+ *  one-time warning, unless --quiet). */
+int cli_plots_enabled(const cli_args *a);
 /** Seconds from a monotonic clock (for run times and ETA). */
 double cli_now(void);
 

@@ -53,8 +53,8 @@ int cmd_demo(const cli_args *a) {
     return rc;
   }
   print_comparison(runs);
-  printf("wall time %.3g s; written to %s/ (standard/, hcr/, compare.png/.svg)\n", wall,
-         cli_out_dir_name(a->out_dir));
+  printf("wall time %.3g s; written to %s/ (standard/, hcr/%s)\n", wall,
+         cli_out_dir_name(a->out_dir), cli_plots_enabled(a) ? ", compare.png/.svg" : "");
   cli_sweep_runs_free(runs, DEMO_N);
   return GD_EXIT_OK;
 }

@@ -417,7 +417,7 @@ static gd_status run(cli_case *c, const cli_args *a, sim_buffers *b, gd_outdir *
   if (st == GD_OK) {
     st = write_root_csv(path, &b->samples, err);
   }
-  if (st == GD_OK && cli_plots_enabled(a->quiet)) {
+  if (st == GD_OK && cli_plots_enabled(a)) {
     st = plot_root(c, &b->samples, a->speed_rpm, od, err);
   }
   if (st != GD_OK) {
@@ -439,7 +439,7 @@ static gd_status run(cli_case *c, const cli_args *a, sim_buffers *b, gd_outdir *
     const gd_point_report pr = point_report(pt, sp, *run_time, b);
     st = gd_write_point_json(path, &c->cfg, c->model, &pr, err);
   }
-  if (st == GD_OK && cli_plots_enabled(a->quiet)) {
+  if (st == GD_OK && cli_plots_enabled(a)) {
     st = plot_all(c, b, pt, sp->record_cycles, od, err);
   }
   return st;

@@ -381,7 +381,7 @@ static gd_status write_outputs(const cli_case *c, const cli_args *a, const tooth
                                        gd_pair_get_params(c->pair)->gear[GD_PINION].teeth, err);
     }
   }
-  if (st != GD_OK || !cli_plots_enabled(a->quiet)) {
+  if (st != GD_OK || !cli_plots_enabled(a)) {
     return st;
   }
   st = plot_phase(c, t, od, err);
@@ -391,7 +391,8 @@ static gd_status write_outputs(const cli_case *c, const cli_args *a, const tooth
   return st;
 }
 
-static void print_summary(const cli_case *c, const tooth_data *t, const char *out) {
+static void print_summary(const cli_case *c, const tooth_data *t, const char *out,
+                          int plots) {
   double k_min = 0.0, k_max = 0.0;
   gd_stiffness_range(c->stiffness, &k_min, &k_max);
   const double k_mean = gd_stiffness_mean(c->stiffness);
@@ -449,8 +450,9 @@ static void print_summary(const cli_case *c, const tooth_data *t, const char *ou
              (r_max - r_min) * CLI_M_TO_UM, gd_mesh_hunting_cycles(t->mesh));
     }
   }
-  printf("  written to                 %s/ (stiffness.csv%s%s, plots .png/.svg)\n", out,
-         t->mesh != NULL ? ", root_stress.csv" : "", t->rev != NULL ? ", ste_revolution.csv" : "");
+  printf("  written to                 %s/ (stiffness.csv%s%s%s)\n", out,
+         t->mesh != NULL ? ", root_stress.csv" : "", t->rev != NULL ? ", ste_revolution.csv" : "",
+         plots ? ", plots .png/.svg" : "");
 }
 
 int cmd_stiffness(const cli_args *a) {
@@ -488,7 +490,7 @@ int cmd_stiffness(const cli_args *a) {
     }
   }
   if (rc == GD_EXIT_OK) {
-    print_summary(&c, &t, cli_out_dir_name(a->out_dir));
+    print_summary(&c, &t, cli_out_dir_name(a->out_dir), cli_plots_enabled(a));
   }
   tooth_free(&t);
   cli_case_free(&c);

@@ -140,8 +140,8 @@ static int sweep_torques(const cli_args *a) {
     printf("%11g   %10.4f   %12.4f\n", a->torques[i], cli_max_kv(runs[i].summary, GD_SWEEP_UP),
            cli_max_kv(runs[i].summary, GD_SWEEP_DOWN));
   }
-  printf("wall time %.3g s; written to %s/ (torque_*Nm/, compare.png/.svg)\n", wall,
-         cli_out_dir_name(a->out_dir));
+  printf("wall time %.3g s; written to %s/ (torque_*Nm/%s)\n", wall,
+         cli_out_dir_name(a->out_dir), cli_plots_enabled(a) ? ", compare.png/.svg" : "");
   cli_sweep_runs_free(runs, a->n_torques);
   return GD_EXIT_OK;
 }
@@ -186,7 +186,11 @@ int cmd_sweep(const cli_args *a) {
   gd_error err;
   gd_error_clear(&err);
   sweep_job job = {&c, &prog, &err, NULL, GD_OK, 0.0};
-  cli_run_warming_plots(sweep_job_run, &job);
+  if (cli_plots_enabled(a)) {
+    cli_run_warming_plots(sweep_job_run, &job);
+  } else {
+    sweep_job_run(&job); /* nothing to warm up */
+  }
   gd_sweep_result *r = job.r;
   const gd_status st = job.st;
   const double run_time = job.run_time;
@@ -204,7 +208,7 @@ int cmd_sweep(const cli_args *a) {
     gd_error_prefix(&err, "%s: ", c.cfg.source);
     rc = cli_outdir_fail(&od, &err);
   } else if (gd_sweep_summarize(r, &sum, &err) != GD_OK ||
-             cli_write_sweep_outputs(od, NULL, &c, r, sum, run_time, cli_plots_enabled(a->quiet),
+             cli_write_sweep_outputs(od, NULL, &c, r, sum, run_time, cli_plots_enabled(a),
                                      &err) != GD_OK) {
     rc = cli_outdir_fail(&od, &err);
   } else {
@@ -212,8 +216,9 @@ int cmd_sweep(const cli_args *a) {
   }
   if (rc == GD_EXIT_OK) {
     cli_print_sweep_summary(stdout, "sweep", &c, r, sum, run_time);
-    printf("  written to             %s/ (sweep.csv, summary.json, sweep[_root_stress].png/.svg)\n",
-           cli_out_dir_name(a->out_dir));
+    printf("  written to             %s/ (sweep.csv, summary.json%s)\n",
+           cli_out_dir_name(a->out_dir),
+           cli_plots_enabled(a) ? ", sweep[_root_stress].png/.svg" : "");
   }
   gd_sweep_summary_destroy(&sum);
   gd_sweep_result_destroy(&r);

@@ -8,6 +8,8 @@
 
 /** Options every command takes. */
 #define CLI_COMMON_OPTS (CLI_OPT_SET | CLI_OPT_OUT | CLI_OPT_QUIET | CLI_OPT_HELP)
+/** Commands that draw plots also take --no-plots. */
+#define CLI_PLOT_OPTS (CLI_COMMON_OPTS | CLI_OPT_NO_PLOTS)
 
 typedef struct {
   const char *name;
@@ -17,11 +19,11 @@ typedef struct {
 } cli_command;
 
 static const cli_command cli_commands[] = {
-    {"demo", cmd_demo, 0, CLI_COMMON_OPTS},
+    {"demo", cmd_demo, 0, CLI_PLOT_OPTS},
     {"info", cmd_info, 1, CLI_COMMON_OPTS | CLI_OPT_JSON},
-    {"stiffness", cmd_stiffness, 1, CLI_COMMON_OPTS},
-    {"simulate", cmd_simulate, 1, CLI_COMMON_OPTS | CLI_OPT_SPEED | CLI_OPT_CYCLES},
-    {"sweep", cmd_sweep, 1, CLI_COMMON_OPTS | CLI_OPT_TORQUES},
+    {"stiffness", cmd_stiffness, 1, CLI_PLOT_OPTS},
+    {"simulate", cmd_simulate, 1, CLI_PLOT_OPTS | CLI_OPT_SPEED | CLI_OPT_CYCLES},
+    {"sweep", cmd_sweep, 1, CLI_PLOT_OPTS | CLI_OPT_TORQUES},
 };
 
 #define CLI_N_COMMANDS (sizeof cli_commands / sizeof cli_commands[0])
@@ -53,6 +55,7 @@ void cli_print_help(FILE *f) {
           "                    appear only when complete\n"
           "  --quiet, -q       no progress line and no warnings on stderr\n"
           "Options of some commands:\n"
+          "  --no-plots        demo, stiffness, simulate, sweep: the CSV and JSON files only\n"
           "  --json            info: print JSON instead of the table\n"
           "  --speed RPM       simulate: pinion speed, rpm (required)\n"
           "  --cycles N        simulate: recorded mesh cycles (default sweep.record_cycles)\n"

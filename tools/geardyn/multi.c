@@ -109,7 +109,7 @@ int cli_multi_sweep(const cli_args *a, const char *file, const cli_case_spec *sp
   if (rc == GD_EXIT_OK) {
     gd_error err;
     gd_error_clear(&err);
-    if (write_all(runs, specs, n, compare_title, cli_plots_enabled(a->quiet), od, &err) != GD_OK) {
+    if (write_all(runs, specs, n, compare_title, cli_plots_enabled(a), od, &err) != GD_OK) {
       rc = cli_outdir_fail(&od, &err);
     } else {
       rc = cli_outdir_commit(&od);

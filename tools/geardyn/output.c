@@ -55,12 +55,15 @@ int cli_outdir_fail(gd_outdir **od, const gd_error *err) {
   return cli_fail(err, 0);
 }
 
-int cli_plots_enabled(int quiet) {
+int cli_plots_enabled(const cli_args *a) {
+  if (a->no_plots) {
+    return 0;
+  }
   if (gd_plot_available()) {
     return 1;
   }
   static int warned = 0; /* one warning per process (cli.h), however many calls */
-  if (!quiet && !warned) {
+  if (!a->quiet && !warned) {
     cli_errorf("warning: PLplot's cairo devices (package plplot-driver-cairo) are missing; "
                "plots are skipped");
     warned = 1;
