@@ -96,9 +96,17 @@ echo "geardyn, $GD_RUNS runs: wall ${WALLS[*]} s (median $T_GD); compute ${COMPS
 gd_runs "$TMP/gd_i" --set solver.pi_beta=0
 T_GD_I=$T_MED; T_GD_I_RUN=$T_MED_RUN
 echo "geardyn --set solver.pi_beta=0, $GD_RUNS runs: wall ${WALLS[*]} s (median $T_GD_I); compute ${COMPS[*]} s (median $T_GD_I_RUN)"
+# The same files as the SciPy script writes (the sweep table and a JSON), no plots: the
+# whole process against SciPy's whole process.
+gd_runs "$TMP/gd_np" --no-plots
+T_GD_NP=$T_MED
+echo "geardyn --no-plots, $GD_RUNS runs: wall ${WALLS[*]} s (median $T_GD_NP)"
 echo "SciPy solve_ivp(RK45) running (about a minute or two) ..."
+t0=$(now)
 "$PY" "$HERE/scipy_model.py" sweep --from-rpm "$FROM" --to-rpm "$TO" --points "$POINTS" \
   --settle "$SETTLE" --record "$RECORD" --set ramp="$RAMP" --csv "$TMP/scipy.csv" --json "$TMP/scipy.json" --quiet
+t1=$(now)
+T_SP_PROC=$(elapsed "$t0" "$t1")
 set +e
 "$PY" "$HERE/compare.py" --scipy-csv "$TMP/scipy.csv" --scipy-json "$TMP/scipy.json" \
   --geardyn-csv "$TMP/gd/sweep.csv" --geardyn-json "$TMP/gd/summary.json" \
@@ -109,6 +117,12 @@ set +e
 KV_STATUS=$?
 set -e
 if [ "$KV_STATUS" -ge 2 ]; then exit 2; fi
+# Whole process against whole process (interpreter start-up and imports on SciPy's side,
+# start-up, input and output files on geardyn's), from this one run.
+awk -v sp="$T_SP_PROC" -v np="$T_GD_NP" -v pl="$T_GD" 'BEGIN {
+  printf "whole process: SciPy (python3, imports, sweep, CSV + JSON) %.3f s\n", sp
+  printf "  / geardyn --no-plots (the same files: sweep.csv, summary.json) %.3f s = %.0f x\n", np, sp / np
+  printf "  / geardyn with its plots (+ 2 PNG + 2 SVG)                    %.3f s = %.0f x\n", pl, sp / pl }'
 echo
 fi
 
