@@ -265,20 +265,27 @@ static int ramp_on_event(size_t i, int dir, double t, double *y, void *ctx) {
   return 0;
 }
 
-static void test_earliest_first(void **state) {
-  (void)state;
-  ev_log log = {0};
+/* y' = 1 from y(0) = 0 with n_events switching functions g, events logged, run to t_end. */
+static gd_ode *ramp_run(size_t n_events, int (*g)(double, const double *, double *, void *),
+                        double t_end, ev_log *log) {
   const gd_ode_system sys = {.dim = 1,
-                             .n_events = 4,
+                             .n_events = n_events,
                              .rhs = ramp_rhs,
-                             .events = ramp_g,
+                             .events = g,
                              .on_event = ramp_on_event,
-                             .ctx = &log};
+                             .ctx = log};
   const double y0 = 0.0;
   const gd_ode_params p = test_params();
   gd_ode *ode = ode_start(&sys, &p, 0.0, &y0);
   gd_error err;
-  assert_int_equal(gd_ode_advance(ode, 100.0, NULL, NULL, &err), GD_OK);
+  assert_int_equal(gd_ode_advance(ode, t_end, NULL, NULL, &err), GD_OK);
+  return ode;
+}
+
+static void test_earliest_first(void **state) {
+  (void)state;
+  ev_log log = {0};
+  gd_ode *ode = ramp_run(4, ramp_g, 100.0, &log);
   assert_int_equal(log.n, 3);
   assert_int_equal(log.idx[0], 1);
   assert_int_equal(log.idx[1], 0);
@@ -409,17 +416,7 @@ static int plateau_g(double t, const double *y, double *g, void *ctx) {
 static void test_simultaneous_exact_zero(void **state) {
   (void)state;
   ev_log log = {0};
-  const gd_ode_system sys = {.dim = 1,
-                             .n_events = 2,
-                             .rhs = ramp_rhs,
-                             .events = plateau_g,
-                             .on_event = ramp_on_event,
-                             .ctx = &log};
-  const double y0 = 0.0;
-  const gd_ode_params p = test_params();
-  gd_ode *ode = ode_start(&sys, &p, 0.0, &y0);
-  gd_error err;
-  assert_int_equal(gd_ode_advance(ode, 1.0, NULL, NULL, &err), GD_OK);
+  gd_ode *ode = ramp_run(2, plateau_g, 1.0, &log);
   assert_int_equal(log.n, 2);
   assert_int_equal(log.idx[0] + log.idx[1], 1); /* one of each */
   assert_true(log.t[0] == log.t[1]);

@@ -115,8 +115,10 @@ static void test_working_flank_route(void **state) {
   gd_test_case_free(&c);
 }
 
-/* The held back-flank state at phase p: t and y. */
-static void back_state(const gd_test_case *c, double p, double *t, double *y) {
+/* The model observed in the held back-flank state at phase p (t, y returned for more
+ * observations). */
+static void observe_back(const gd_test_case *c, double p, double *t, double *y,
+                         gd_model_obs *o) {
   const double rb1 = gd_pair_get_geom(c->pair)->gear[GD_PINION].base_radius;
   const double jn = gd_pair_get_params(c->pair)->backlash;
   *t = p / gd_model_mesh_frequency(c->model);
@@ -124,6 +126,8 @@ static void back_state(const gd_test_case *c, double p, double *t, double *y) {
   y[1] = 0.0;
   y[2] = 0.0;
   y[3] = 0.0;
+  gd_model_sync_contact(c->model, *t, y);
+  gd_model_observe(c->model, *t, y, o);
 }
 
 static void test_lumped_back_flank(void **state) {
@@ -138,10 +142,8 @@ static void test_lumped_back_flank(void **state) {
   for (int i = 0; i < PHASES; ++i) {
     const double ph = 7.0 + ((double)i + 0.5) / PHASES;
     double t, y[GD_MODEL_DIM];
-    back_state(&c, ph, &t, y);
-    gd_model_sync_contact(c.model, t, y);
     gd_model_obs o;
-    gd_model_observe(c.model, t, y, &o);
+    observe_back(&c, ph, &t, y, &o);
     assert_int_equal(o.contact, GD_CONTACT_BACK);
     assert_true(o.force < 0.0);
     const double f = -o.force;
@@ -176,10 +178,8 @@ static void test_per_pair_back_flank(void **state) {
   for (int i = 0; i < PHASES; ++i) {
     const double ph = 7.0 + ((double)i + 0.5) / PHASES;
     double t, y[GD_MODEL_DIM];
-    back_state(&c, ph, &t, y);
-    gd_model_sync_contact(c.model, t, y);
     gd_model_obs o;
-    gd_model_observe(c.model, t, y, &o);
+    observe_back(&c, ph, &t, y, &o);
     gd_pair_obs po[2 * GD_FRICTION_MAX_PAIRS];
     const size_t n = gd_model_observe_pairs(c.model, t, y, po, 2 * GD_FRICTION_MAX_PAIRS);
     double m1 = 0.0, m2 = 0.0, pw = 0.0;
