@@ -17,6 +17,7 @@
 #include <math.h>
 
 #include "geardyn/gd_tooth.h"
+#include "stiffness/mesh_impl.h"
 
 static const double GD_PI = 3.14159265358979323846;
 /** Palmgren's coefficient, mm · N^−0.9 · mm^0.8 (steel). */
@@ -30,37 +31,53 @@ static const double GD_PI = 3.14159265358979323846;
 #define GD_PALMGREN_NU_REF 0.3
 static const double GD_MM_PER_M = 1e3; /* the formula is in mm and N */
 
-static double palmgren(double load, double length, double e, double nu) {
+void gd_hertz_prepare(gd_hertz_law law, double length, double youngs_modulus,
+                      double poisson_ratio, gd_hertz_prep *out) {
+  out->law = law;
+  out->linear_stiffness =
+      GD_PI * youngs_modulus * length / (4.0 * (1.0 - poisson_ratio * poisson_ratio));
+  const double e_ref = GD_PALMGREN_E_REF / (1.0 - GD_PALMGREN_NU_REF * GD_PALMGREN_NU_REF);
+  const double e_red = youngs_modulus / (1.0 - poisson_ratio * poisson_ratio);
+  out->length_pow = pow(length * GD_MM_PER_M, GD_PALMGREN_LENGTH_EXP);
+  out->modulus_pow = pow(e_ref / e_red, GD_PALMGREN_LOAD_EXP);
+}
+
+/* δ = 3.84e-5 Q^0.9 / l^0.8 (mm), scaled by the modulus factor (file comment). */
+static double palmgren(const gd_hertz_prep *h, double load) {
   if (!(load > 0.0)) {
     return 0.0;
   }
-  const double e_ref = GD_PALMGREN_E_REF / (1.0 - GD_PALMGREN_NU_REF * GD_PALMGREN_NU_REF);
-  const double e_red = e / (1.0 - nu * nu);
-  const double delta_mm = GD_PALMGREN_COEFF * pow(load, GD_PALMGREN_LOAD_EXP) /
-                          pow(length * GD_MM_PER_M, GD_PALMGREN_LENGTH_EXP);
-  return delta_mm / GD_MM_PER_M * pow(e_ref / e_red, GD_PALMGREN_LOAD_EXP);
+  const double delta_mm = GD_PALMGREN_COEFF * pow(load, GD_PALMGREN_LOAD_EXP) / h->length_pow;
+  return delta_mm / GD_MM_PER_M * h->modulus_pow;
 }
 
-static double linear_stiffness(double length, double e, double nu) {
-  return GD_PI * e * length / (4.0 * (1.0 - nu * nu));
+double gd_hertz_prep_eval(const gd_hertz_prep *h, double load, double *compliance) {
+  if (h->law == GD_HERTZ_LINEAR) {
+    if (compliance != NULL) {
+      *compliance = 1.0 / h->linear_stiffness;
+    }
+    return load / h->linear_stiffness;
+  }
+  const double delta = palmgren(h, load);
+  if (compliance != NULL) {
+    /* d/dQ (c Q^0.9) = 0.9 δ / Q; infinite at Q = 0 */
+    *compliance = load > 0.0 ? GD_PALMGREN_LOAD_EXP * delta / load : INFINITY;
+  }
+  return delta;
 }
 
 double gd_hertz_approach(gd_hertz_law law, double load, double length, double youngs_modulus,
                          double poisson_ratio) {
-  if (law == GD_HERTZ_LINEAR) {
-    return load / linear_stiffness(length, youngs_modulus, poisson_ratio);
-  }
-  return palmgren(load, length, youngs_modulus, poisson_ratio);
+  gd_hertz_prep h;
+  gd_hertz_prepare(law, length, youngs_modulus, poisson_ratio, &h);
+  return gd_hertz_prep_eval(&h, load, NULL);
 }
 
 double gd_hertz_compliance(gd_hertz_law law, double load, double length, double youngs_modulus,
                            double poisson_ratio) {
-  if (law == GD_HERTZ_LINEAR) {
-    return 1.0 / linear_stiffness(length, youngs_modulus, poisson_ratio);
-  }
-  if (!(load > 0.0)) {
-    return INFINITY;
-  }
-  /* d/dQ (c Q^0.9) = 0.9 δ / Q */
-  return GD_PALMGREN_LOAD_EXP * palmgren(load, length, youngs_modulus, poisson_ratio) / load;
+  gd_hertz_prep h;
+  gd_hertz_prepare(law, length, youngs_modulus, poisson_ratio, &h);
+  double c;
+  (void)gd_hertz_prep_eval(&h, load, &c);
+  return c;
 }

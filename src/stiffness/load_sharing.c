@@ -17,6 +17,8 @@
  * solve of the scalar, concave-increasing δ_j. The gear bodies (torsion, one term per gear)
  * are in series with all pairs: approach = d + (c_B1 + c_B2) F, the loaded static
  * transmission error along the line of action.
+ * The linear compliances depend only on the contact positions (gd_mesh_laws_at); a caller
+ * solving one phase at several loads computes them once (gd_mesh_solve_laws).
  * Stiffness: secant k = F / approach (the force law F = k x of the dynamic model then
  * reproduces this static state) and tangent dF/d(approach) (what small vibrations about it
  * see).
@@ -60,6 +62,11 @@ gd_status gd_mesh_create(const gd_pair *pair, const gd_mesh_options *opt, gd_mes
   } else {
     m->opt.hertz = GD_HERTZ_PALMGREN;
     m->opt.n_segments = 0;
+  }
+  {
+    const gd_pair_params *pp = gd_pair_get_params(pair);
+    gd_hertz_prepare(m->opt.hertz, pp->face_width, pp->material.youngs_modulus,
+                     pp->material.poisson_ratio, &m->hertz);
   }
   for (int i = 0; i < 2; ++i) {
     gd_status st = gd_tooth_form_create(pair, i, &m->form[i], err);
@@ -110,41 +117,23 @@ const gd_tooth_form *gd_mesh_get_form(const gd_mesh *mesh, int gear) {
   return mesh->form[gear];
 }
 
-/* One pair: linear compliance c (m/N) and the Hertz law. */
-typedef struct {
-  double c;
-  double c_tooth[2], c_found[2];
-  int law_weber;
-} pair_law;
-
-static double hertz(const gd_mesh *m, double f) {
-  const gd_pair_params *p = gd_pair_get_params(m->pair);
-  return gd_hertz_approach(m->opt.hertz, f, p->face_width, p->material.youngs_modulus,
-                           p->material.poisson_ratio);
-}
-
-static double hertz_c(const gd_mesh *m, double f) {
-  const gd_pair_params *p = gd_pair_get_params(m->pair);
-  return gd_hertz_compliance(m->opt.hertz, f, p->face_width, p->material.youngs_modulus,
-                             p->material.poisson_ratio);
-}
-
 /* Load F >= 0 of a pair deflected by d (F = 0 for d <= 0): c F + δ_H(F) = d, concave and
  * increasing in F, bracketed by [0, d/c]. */
-static double pair_load(const gd_mesh *m, const pair_law *pl, double d) {
+static double pair_load(const gd_mesh *m, const gd_mesh_pair_law *pl, double d) {
   if (!(d > 0.0)) {
     return 0.0;
   }
   double lo = 0.0, hi = d / pl->c;
   double f = hi;
   for (int it = 0; it < GD_SHARE_MAX_ITER; ++it) {
-    const double res = pl->c * f + hertz(m, f) - d;
+    double hc;
+    const double res = pl->c * f + gd_hertz_prep_eval(&m->hertz, f, &hc) - d;
     if (res > 0.0) {
       hi = f;
     } else {
       lo = f;
     }
-    double next = f - res / (pl->c + hertz_c(m, f));
+    double next = f - res / (pl->c + hc);
     if (!(next > lo && next < hi)) {
       next = 0.5 * (lo + hi);
     }
@@ -157,6 +146,46 @@ static double pair_load(const gd_mesh *m, const pair_law *pl, double d) {
   return f;
 }
 
+/* The wrapped phase of gd_mesh_solve and gd_mesh_laws_at. */
+static double mesh_wrap(double phase) {
+  double p = phase - floor(phase);
+  if (!(p < 1.0)) {
+    p = 0.0;
+  }
+  return p;
+}
+
+gd_status gd_mesh_laws_at(const gd_mesh *mesh, double phase, gd_mesh_laws *out, gd_error *err) {
+  const gd_pair_geom *g = gd_pair_get_geom(mesh->pair);
+  const double p = mesh_wrap(phase);
+  int n = 0;
+  for (int j = 0; j < GD_MESH_MAX_PAIRS && p + (double)j < mesh->eps; ++j, ++n) {
+    const double l1 = gd_mesh_l1(mesh, p, j);
+    const double l2 = mesh->t1t2 - l1;
+    gd_mesh_pair_law *pl = &out->pair[j];
+    out->radius[GD_PINION][j] = hypot(g->gear[GD_PINION].base_radius, l1);
+    out->radius[GD_GEAR][j] = hypot(g->gear[GD_GEAR].base_radius, l2);
+    pl->c = 0.0;
+    pl->law_weber = 0;
+    for (int i = 0; i < 2; ++i) {
+      gd_tooth_compliance tc;
+      gd_status st =
+          gd_tooth_compliance_at(mesh->form[i], out->radius[i][j], mesh->opt.n_segments, &tc, err);
+      if (st != GD_OK) {
+        gd_error_prefix(err, "phase %.9g, pair %d: ", p, j);
+        return st;
+      }
+      pl->c_tooth[i] = tc.bending + tc.shear + tc.axial;
+      pl->c_found[i] = tc.foundation;
+      pl->c += pl->c_tooth[i] + pl->c_found[i];
+      pl->law_weber |= tc.foundation_law == GD_FOUNDATION_WEBER;
+    }
+  }
+  out->phase = p;
+  out->n_pairs = n;
+  return GD_OK;
+}
+
 gd_status gd_mesh_solve(const gd_mesh *mesh, double phase, double force, const double *separation,
                         gd_mesh_state *out, gd_error *err) {
   if (mesh == NULL || out == NULL) {
@@ -165,39 +194,34 @@ gd_status gd_mesh_solve(const gd_mesh *mesh, double phase, double force, const d
   if (!(isfinite(force) && force > 0.0) || !isfinite(phase)) {
     return gd_error_set(err, GD_EINVAL, "gd_mesh_solve: expected a force > 0 N, got %g", force);
   }
-  const gd_pair_geom *g = gd_pair_get_geom(mesh->pair);
-  double p = phase - floor(phase);
-  if (!(p < 1.0)) {
-    p = 0.0;
+  gd_mesh_laws laws;
+  gd_status st = gd_mesh_laws_at(mesh, phase, &laws, err);
+  if (st != GD_OK) {
+    return st;
   }
+  return gd_mesh_solve_laws(mesh, &laws, force, separation, out, err);
+}
+
+gd_status gd_mesh_solve_laws(const gd_mesh *mesh, const gd_mesh_laws *laws, double force,
+                             const double *separation, gd_mesh_state *out, gd_error *err) {
+  if (mesh == NULL || laws == NULL || out == NULL) {
+    return gd_error_set(err, GD_EINVAL, "gd_mesh_solve: NULL argument");
+  }
+  if (!(isfinite(force) && force > 0.0)) {
+    return gd_error_set(err, GD_EINVAL, "gd_mesh_solve: expected a force > 0 N, got %g", force);
+  }
+  const double p = laws->phase;
+  const int n = laws->n_pairs;
+  const gd_mesh_pair_law *pl = laws->pair;
   gd_mesh_state s = {0};
   for (int j = 0; j < GD_MESH_MAX_PAIRS; ++j) {
     s.tooth[GD_PINION][j] = -1;
     s.tooth[GD_GEAR][j] = -1;
   }
-  pair_law pl[GD_MESH_MAX_PAIRS];
   double e[GD_MESH_MAX_PAIRS];
-  int n = 0;
-  for (int j = 0; j < GD_MESH_MAX_PAIRS && p + (double)j < mesh->eps; ++j, ++n) {
-    const double l1 = gd_mesh_l1(mesh, p, j);
-    const double l2 = mesh->t1t2 - l1;
-    s.radius[GD_PINION][j] = hypot(g->gear[GD_PINION].base_radius, l1);
-    s.radius[GD_GEAR][j] = hypot(g->gear[GD_GEAR].base_radius, l2);
-    pl[j].c = 0.0;
-    pl[j].law_weber = 0;
-    for (int i = 0; i < 2; ++i) {
-      gd_tooth_compliance tc;
-      gd_status st =
-          gd_tooth_compliance_at(mesh->form[i], s.radius[i][j], mesh->opt.n_segments, &tc, err);
-      if (st != GD_OK) {
-        gd_error_prefix(err, "phase %.9g, pair %d: ", p, j);
-        return st;
-      }
-      pl[j].c_tooth[i] = tc.bending + tc.shear + tc.axial;
-      pl[j].c_found[i] = tc.foundation;
-      pl[j].c += pl[j].c_tooth[i] + pl[j].c_found[i];
-      pl[j].law_weber |= tc.foundation_law == GD_FOUNDATION_WEBER;
-    }
+  for (int j = 0; j < n; ++j) {
+    s.radius[GD_PINION][j] = laws->radius[GD_PINION][j];
+    s.radius[GD_GEAR][j] = laws->radius[GD_GEAR][j];
     e[j] = separation != NULL ? separation[j] : 0.0;
     s.separation[j] = e[j];
   }
@@ -205,19 +229,26 @@ gd_status gd_mesh_solve(const gd_mesh *mesh, double phase, double force, const d
   /* Bracket the common approach: no load at min e_j; pair j alone carrying F reaches
    * e_j + δ_j(F), so Σ F_j >= F there. */
   double lo = INFINITY, hi = INFINITY;
+  const double hertz_force = gd_hertz_prep_eval(&mesh->hertz, force, NULL);
   for (int j = 0; j < n; ++j) {
     lo = fmin(lo, e[j]);
-    hi = fmin(hi, e[j] + pl[j].c * force + hertz(mesh, force));
+    hi = fmin(hi, e[j] + pl[j].c * force + hertz_force);
   }
   double d = hi;
+  /* the loads, Σ dF_j/dd and the Hertz approaches of the last iteration are the results
+   * (every exit leaves the loop after computing them at the final d) */
+  double dsum = 0.0, hz[GD_MESH_MAX_PAIRS];
   for (int it = 0; it < GD_SHARE_MAX_ITER; ++it) {
-    double sum = 0.0, dsum = 0.0;
+    double sum = 0.0;
+    dsum = 0.0;
     for (int j = 0; j < n; ++j) {
       const double f = pair_load(mesh, &pl[j], d - e[j]);
       s.load[j] = f;
       sum += f;
+      double hc;
+      hz[j] = gd_hertz_prep_eval(&mesh->hertz, f, &hc);
       if (f > 0.0) {
-        dsum += 1.0 / (pl[j].c + hertz_c(mesh, f));
+        dsum += 1.0 / (pl[j].c + hc);
       }
     }
     const double res = sum - force;
@@ -245,20 +276,18 @@ gd_status gd_mesh_solve(const gd_mesh *mesh, double phase, double force, const d
     d = next;
   }
   /* Results. */
-  double dsum = 0.0;
   for (int j = 0; j < n; ++j) {
     const double f = s.load[j];
     const double w = f / force;
     s.share[j] = w;
     s.modification += w * e[j];
     if (f > 0.0) {
-      dsum += 1.0 / (pl[j].c + hertz_c(mesh, f));
       s.sainsot_out_of_range |= pl[j].law_weber;
     }
     for (int i = 0; i < 2; ++i) {
       s.bending[i] += w * pl[j].c_tooth[i] * f;
       s.foundation[i] += w * pl[j].c_found[i] * f;
-      s.contact[i] += w * 0.5 * hertz(mesh, f);
+      s.contact[i] += w * 0.5 * hz[j];
     }
   }
   const double c_body = mesh->c_body[0] + mesh->c_body[1];

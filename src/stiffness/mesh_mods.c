@@ -181,8 +181,9 @@ int gd_mesh_separations(const gd_mesh *mesh, long cycle, double phase, double *e
   return n;
 }
 
-gd_status gd_mesh_solve_at(const gd_mesh *mesh, long cycle, double phase, double force,
-                           gd_mesh_state *out, gd_error *err) {
+/* gd_mesh_solve_at with laws (NULL: computed here by gd_mesh_solve). */
+static gd_status solve_at(const gd_mesh *mesh, long cycle, double phase, const gd_mesh_laws *laws,
+                          double force, gd_mesh_state *out, gd_error *err) {
   if (mesh == NULL || out == NULL) {
     return gd_error_set(err, GD_EINVAL, "gd_mesh_solve_at: NULL argument");
   }
@@ -193,13 +194,29 @@ gd_status gd_mesh_solve_at(const gd_mesh *mesh, long cycle, double phase, double
   long tooth[2][GD_MESH_MAX_PAIRS];
   (void)gd_mesh_separations(mesh, cycle, phase, e, tooth);
   const double p = phase - floor(phase);
-  gd_status st = gd_mesh_solve(mesh, p, force, mesh->has_mods ? e : NULL, out, err);
+  const double *sep = mesh->has_mods ? e : NULL;
+  gd_status st = laws != NULL ? gd_mesh_solve_laws(mesh, laws, force, sep, out, err)
+                              : gd_mesh_solve(mesh, p, force, sep, out, err);
   if (st != GD_OK) {
     gd_error_prefix(err, "cycle %ld: ", cycle + (long)floor(phase));
     return st;
   }
   memcpy(out->tooth, tooth, sizeof tooth);
   return GD_OK;
+}
+
+gd_status gd_mesh_solve_at(const gd_mesh *mesh, long cycle, double phase, double force,
+                           gd_mesh_state *out, gd_error *err) {
+  return solve_at(mesh, cycle, phase, NULL, force, out, err);
+}
+
+gd_status gd_mesh_solve_at_laws(const gd_mesh *mesh, long cycle, double phase,
+                                const gd_mesh_laws *laws, double force, gd_mesh_state *out,
+                                gd_error *err) {
+  if (laws == NULL) {
+    return gd_error_set(err, GD_EINVAL, "gd_mesh_solve_at_laws: NULL laws");
+  }
+  return solve_at(mesh, cycle, phase, laws, force, out, err);
 }
 
 static size_t gcd_size(size_t a, size_t b) {

@@ -32,7 +32,11 @@
  * mesh force F(p, x) through (X_i, F_i), X_i = F_i / k(p, T_i), and each pair's own force
  * through (X_i, σ_j(p, T_i) F_i) with its load share σ_j (pairs_eval); the shares add up to
  * 1, so the pairs' forces add up to F(p, x) (with tip relief too: the shares are those of
- * the relieved load sharing at the mesh deflection X_i).
+ * the relieved load sharing at the mesh deflection X_i). The tables of all grid torques are
+ * built together on one mesh (pe_build_many): the tooth compliances do not depend on the
+ * load, so they are integrated once per phase node (not once per torque); only the Hertz
+ * contact and the load sharing are solved per torque. The result is bit-identical to
+ * separate builds (tests/unit/test_stiffness_pe.c).
  *
  * gd_kz_tables: the same tables at several torques, linearly interpolated in torque.
  * SPDX-License-Identifier: GPL-3.0-or-later */
@@ -43,6 +47,7 @@
 
 #include "core/sort.h"
 #include "geardyn/gd_tooth.h"
+#include "stiffness/mesh_impl.h"
 #include "stiffness/stiffness_impl.h"
 
 /** Uniform phases per mesh cycle of the default table (k is smooth between the pair
@@ -82,6 +87,7 @@ struct gd_kz_tables {
 typedef struct {
   double eps; /**< ε_α */
   double breakpoints[GD_PE_MAX_BREAKPOINTS];
+  size_t n_breakpoints;
   size_t n_node;
   double *node_p;  /**< n_node phases, node_p[0] = 0 (the entry jump), and node_p[n_node] =
                         1 (the end of the last segment: a sentinel for the lookup) */
@@ -157,9 +163,8 @@ static double pe_seg_len(const pe_state *st, size_t s) {
   return st->node_p[s + 1] - st->node_p[s];
 }
 
-/* Builds the model state into s at pinion torque `torque` with n uniform phases. */
-static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mods *mods,
-                          double torque, size_t n, gd_error *err) {
+/* The inputs every table needs: a pair and a torque > 0. */
+static gd_status pe_check(const gd_pair *pair, double torque, gd_error *err) {
   if (pair == NULL) {
     return gd_error_set(err, GD_EINVAL, "mesh_stiffness.model potential_energy: needs a pair");
   }
@@ -169,9 +174,26 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
                         "> 0 N m, got %g",
                         torque);
   }
-  const gd_pair_geom *g = gd_pair_get_geom(pair);
-  const double force = torque / g->gear[GD_PINION].base_radius;
-  const double eps = g->contact_ratio;
+  return GD_OK;
+}
+
+/* Node values of one state while the load sharing is solved: k, and per slot κ_j and σ_j
+ * ([node][slot]). */
+typedef struct {
+  double *k, *kap, *sig;
+} pe_nodes;
+
+static void pe_nodes_free(pe_nodes *v) {
+  free(v->k);
+  free(v->kap);
+  free(v->sig);
+  v->k = v->kap = v->sig = NULL;
+}
+
+/* The state of s with its phase nodes (n uniform phases plus both sides of every jump) and
+ * storage, and its node-value arrays v; no load sharing yet. The nodes depend only on ε_α
+ * and n, so every state of one pair built with the same n has the same nodes. */
+static gd_status pe_alloc(gd_stiffness *s, double eps, size_t n, pe_nodes *v, gd_error *err) {
   pe_state *st = calloc(1, sizeof *st);
   if (st == NULL) {
     return gd_error_set(err, GD_ENOMEM, "potential_energy: out of memory");
@@ -197,21 +219,18 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
   /* Phase list: uniform points away from the jumps, and each jump's two sides. */
   const size_t n_ph = n + 2 * n_jumps;
   double *ph = malloc((n_ph + 1) * sizeof *ph); /* + the sentinel 1 */
-  double *k = malloc(n_ph * sizeof *k);
-  double *kap = calloc(n_ph * ns, sizeof *kap);
-  double *sig = calloc(n_ph * ns, sizeof *sig);
-  unsigned char *lin = calloc(n_ph, 1);
   st->node_p = ph; /* owned by the state from here */
+  st->lin = calloc(n_ph, 1);
   st->kc = malloc(n_ph * GD_CUBIC_N * sizeof *st->kc);
   st->kapc = malloc(n_ph * ns * GD_CUBIC_N * sizeof *st->kapc);
   st->sigc = malloc(n_ph * ns * GD_CUBIC_N * sizeof *st->sigc);
   st->bucket = malloc((n_ph + 1) * sizeof *st->bucket);
-  if (ph == NULL || k == NULL || kap == NULL || sig == NULL || lin == NULL || st->kc == NULL ||
-      st->kapc == NULL || st->sigc == NULL || st->bucket == NULL) {
-    free(k);
-    free(kap);
-    free(sig);
-    free(lin);
+  v->k = malloc(n_ph * sizeof *v->k);
+  v->kap = calloc(n_ph * ns, sizeof *v->kap);
+  v->sig = calloc(n_ph * ns, sizeof *v->sig);
+  if (ph == NULL || st->lin == NULL || st->kc == NULL || st->kapc == NULL || st->sigc == NULL ||
+      st->bucket == NULL || v->k == NULL || v->kap == NULL || v->sig == NULL) {
+    pe_nodes_free(v);
     return gd_error_set(err, GD_ENOMEM, "potential_energy: out of memory");
   }
   size_t np = 0;
@@ -240,12 +259,81 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
   /* the segments from a jump's left side to the jump are straight (the jump itself) */
   for (size_t i = 0; i < np; ++i) {
     for (size_t j = 0; j < n_jumps; ++j) {
-      lin[i] |= ph[i] == left[j];
+      st->lin[i] |= ph[i] == left[j];
     }
   }
+  st->n_breakpoints = nb;
+  return GD_OK;
+}
 
+/* The cubics, the cycle summary and the buckets of s from its node values v. */
+static void pe_finish(gd_stiffness *s, const pe_nodes *v) {
+  pe_state *st = s->state;
+  const size_t np = st->n_node, ns = (size_t)st->n_slot;
+  const double *ph = st->node_p, *k = v->k, *kap = v->kap, *sig = v->sig;
+  /* k and every slot on the same nodes, runs and (linear) tangent rule: Σ_j κ_j = k holds
+   * between the nodes as at them (perfect gears). */
+  gd_hermite_build(np, ph, 1.0, k, 1, k[0], st->lin, st->kc, GD_CUBIC_N);
+  for (size_t j = 0; j < ns; ++j) {
+    const double y_end = j + 1 < ns ? kap[j + 1] : 0.0; /* slot j + 1 at phase 0 */
+    gd_hermite_build(np, ph, 1.0, kap + j, ns, y_end, st->lin, st->kapc + j * GD_CUBIC_N,
+                     ns * GD_CUBIC_N);
+    const double s_end = j + 1 < ns ? sig[j + 1] : 0.0;
+    gd_hermite_build(np, ph, 1.0, sig + j, ns, s_end, st->lin, st->sigc + j * GD_CUBIC_N,
+                     ns * GD_CUBIC_N);
+  }
+  double integral = 0.0, k_min = k[0], k_max = k[0];
+  for (size_t i = 0; i < np; ++i) {
+    const double h = pe_seg_len(st, i);
+    double lo, hi;
+    integral += gd_cubic_integral(st->kc + i * GD_CUBIC_N, h);
+    gd_cubic_range(st->kc + i * GD_CUBIC_N, h, &lo, &hi);
+    k_min = fmin(k_min, lo);
+    k_max = fmax(k_max, hi);
+  }
+  s->mean = integral; /* the cycle has unit length */
+  s->k_min = k_min;
+  s->k_max = k_max;
+  size_t i = 0;
+  for (size_t b = 0; b <= np; ++b) {
+    const double edge = (double)b / (double)np;
+    while (i < np && ph[i] <= edge) {
+      ++i;
+    }
+    st->bucket[b] = i == 0 ? 0 : (int)(i - 1); /* node_p[0] = 0 <= every edge */
+  }
+  s->breakpoints = st->breakpoints;
+  s->n_breakpoints = st->n_breakpoints;
+}
+
+/* Builds the model states s[0…n_t−1] at pinion torques torques[t] with n uniform phases
+ * (the shells s[t] have their type and pair set; each gets its own state). One mesh serves
+ * all of them, and the tooth compliances, which do not depend on the load (only the Hertz
+ * contact and the load sharing do), are integrated once per phase node for every torque
+ * (gd_mesh_laws_at: ~5/6 of the cost of a load-dependent grid of six torques): the states
+ * are the ones single builds give, bit for bit. */
+static gd_status pe_build_many(gd_stiffness *const *s, const double *torques, size_t n_t,
+                               const gd_pair *pair, const gd_mesh_mods *mods, size_t n,
+                               gd_error *err) {
+  for (size_t t = 0; t < n_t; ++t) {
+    gd_status rc = pe_check(pair, torques[t], err);
+    if (rc != GD_OK) {
+      return rc;
+    }
+  }
+  const gd_pair_geom *g = gd_pair_get_geom(pair);
+  pe_nodes *v = calloc(n_t, sizeof *v);
+  if (v == NULL) {
+    return gd_error_set(err, GD_ENOMEM, "potential_energy: out of memory");
+  }
+  gd_status rc = GD_OK;
+  for (size_t t = 0; rc == GD_OK && t < n_t; ++t) {
+    rc = pe_alloc(s[t], g->contact_ratio, n, &v[t], err);
+  }
   gd_mesh *mesh = NULL;
-  gd_status rc = gd_mesh_create(pair, NULL, &mesh, err);
+  if (rc == GD_OK) {
+    rc = gd_mesh_create(pair, NULL, &mesh, err);
+  }
   if (rc == GD_OK && mods != NULL) {
     /* tip reliefs only: the same on every tooth, so k stays periodic over a mesh cycle */
     gd_mesh_mods relief = *mods;
@@ -255,67 +343,52 @@ static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mo
     }
     rc = gd_mesh_set_mods(mesh, &relief, err);
   }
+  const pe_state *st0 = n_t > 0 && rc == GD_OK ? s[0]->state : NULL;
+  const size_t np = st0 != NULL ? st0->n_node : 0, ns = st0 != NULL ? (size_t)st0->n_slot : 0;
   for (size_t i = 0; rc == GD_OK && i < np; ++i) {
-    gd_mesh_state ms;
-    rc = gd_mesh_solve_at(mesh, 0, ph[i], force, &ms, err);
-    if (rc == GD_OK && ms.n_pairs > st->n_slot) {
-      rc = gd_error_set(err, GD_EGEOMETRY, "%d pairs in contact at phase %g, expected <= %d",
-                        ms.n_pairs, ph[i], st->n_slot);
+    const double ph = st0->node_p[i];
+    gd_mesh_laws laws;
+    rc = gd_mesh_laws_at(mesh, ph, &laws, err);
+    if (rc != GD_OK) {
+      gd_error_prefix(err, "cycle 0: "); /* as gd_mesh_solve_at names it */
+      break;
     }
-    k[i] = ms.k_secant;
-    for (int j = 0; rc == GD_OK && j < ms.n_pairs; ++j) {
-      /* the pair's own spring is compressed by approach − e_j (its separation closes first);
-       * with e_j = 0 the κ_j add up to F / approach = k_secant */
-      const double d = ms.approach - ms.separation[j];
-      kap[i * ns + (size_t)j] = d > 0.0 ? ms.load[j] / d : 0.0;
-      sig[i * ns + (size_t)j] = ms.share[j];
+    for (size_t t = 0; rc == GD_OK && t < n_t; ++t) {
+      const double force = torques[t] / g->gear[GD_PINION].base_radius;
+      gd_mesh_state ms;
+      rc = gd_mesh_solve_at_laws(mesh, 0, ph, &laws, force, &ms, err);
+      if (rc == GD_OK && ms.n_pairs > st0->n_slot) {
+        rc = gd_error_set(err, GD_EGEOMETRY, "%d pairs in contact at phase %g, expected <= %d",
+                          ms.n_pairs, ph, st0->n_slot);
+      }
+      v[t].k[i] = ms.k_secant;
+      for (int j = 0; rc == GD_OK && j < ms.n_pairs; ++j) {
+        /* the pair's own spring is compressed by approach − e_j (its separation closes
+         * first); with e_j = 0 the κ_j add up to F / approach = k_secant */
+        const double d = ms.approach - ms.separation[j];
+        v[t].kap[i * ns + (size_t)j] = d > 0.0 ? ms.load[j] / d : 0.0;
+        v[t].sig[i * ns + (size_t)j] = ms.share[j];
+      }
     }
   }
   gd_mesh_destroy(&mesh);
-  if (rc == GD_OK) {
-    /* k and every slot on the same nodes, runs and (linear) tangent rule: Σ_j κ_j = k holds
-     * between the nodes as at them (perfect gears). */
-    gd_hermite_build(np, ph, 1.0, k, 1, k[0], lin, st->kc, GD_CUBIC_N);
-    for (size_t j = 0; j < ns; ++j) {
-      const double y_end = j + 1 < ns ? kap[j + 1] : 0.0; /* slot j + 1 at phase 0 */
-      gd_hermite_build(np, ph, 1.0, kap + j, ns, y_end, lin, st->kapc + j * GD_CUBIC_N,
-                       ns * GD_CUBIC_N);
-      const double s_end = j + 1 < ns ? sig[j + 1] : 0.0;
-      gd_hermite_build(np, ph, 1.0, sig + j, ns, s_end, lin, st->sigc + j * GD_CUBIC_N,
-                       ns * GD_CUBIC_N);
+  for (size_t t = 0; t < n_t; ++t) {
+    if (rc == GD_OK) {
+      pe_finish(s[t], &v[t]);
     }
-    double integral = 0.0, k_min = k[0], k_max = k[0];
-    for (size_t i = 0; i < np; ++i) {
-      const double h = pe_seg_len(st, i);
-      double lo, hi;
-      integral += gd_cubic_integral(st->kc + i * GD_CUBIC_N, h);
-      gd_cubic_range(st->kc + i * GD_CUBIC_N, h, &lo, &hi);
-      k_min = fmin(k_min, lo);
-      k_max = fmax(k_max, hi);
-    }
-    s->mean = integral; /* the cycle has unit length */
-    s->k_min = k_min;
-    s->k_max = k_max;
-    size_t i = 0;
-    for (size_t b = 0; b <= np; ++b) {
-      const double edge = (double)b / (double)np;
-      while (i < np && ph[i] <= edge) {
-        ++i;
-      }
-      st->bucket[b] = i == 0 ? 0 : (int)(i - 1); /* node_p[0] = 0 <= every edge */
-    }
+    pe_nodes_free(&v[t]);
   }
-  free(k);
-  free(kap);
-  free(sig);
-  st->lin = lin; /* owned by the state (the load-dependent tables reuse it) */
+  free(v);
   if (rc != GD_OK) {
     gd_error_prefix(err, "mesh_stiffness.model potential_energy: ");
-    return rc;
   }
-  s->breakpoints = st->breakpoints;
-  s->n_breakpoints = nb;
-  return GD_OK;
+  return rc;
+}
+
+/* Builds the model state into s at pinion torque `torque` with n uniform phases. */
+static gd_status pe_build(gd_stiffness *s, const gd_pair *pair, const gd_mesh_mods *mods,
+                          double torque, size_t n, gd_error *err) {
+  return pe_build_many(&s, &torque, 1, pair, mods, n, err);
 }
 
 static double pe_eval(const void *state, double phase) {
@@ -457,37 +530,15 @@ static gd_status ld_node_tangents(pe_state *st, size_t s, const double *grid, do
   return GD_OK;
 }
 
-/* Builds the force-deflection columns: the tables at the grid torques (the same nodes as
- * this model: the nodes depend only on ε_α and the phase count), interleaved per segment,
- * and the tangents at the deflection nodes, tabulated in p like everything else. */
-static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_params *params,
-                          size_t n_phase, gd_error *err) {
-  double grid[GD_PE_MAX_GRID];
-  size_t n = 0;
-  gd_status rc = ld_grid(params, grid, &n, err);
-  if (rc != GD_OK) {
-    return rc;
-  }
-  /* the configured torque's column is this state (pe_create built it with the same pair,
-   * modifications and phases): tables only for the other torques */
-  double others[GD_PE_MAX_GRID];
-  size_t n_other = 0;
-  st->ld_home = 0;
-  st->ld_home_own = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (!st->ld_home_own && grid[i] == params->torque) {
-      st->ld_home = i;
-      st->ld_home_own = 1;
-    } else {
-      others[n_other++] = grid[i];
-    }
-  }
-  if (n_other > 0) {
-    rc = gd_kz_tables_create_mods(pair, params->mods, others, n_other, n_phase, &st->ld, err);
-    if (rc != GD_OK) {
-      return rc;
-    }
-  }
+/* Builds the force-deflection columns from the tables at the grid torques (st itself at
+ * grid[home], the configured torque; st->ld at the others, in order; all on the same nodes:
+ * the nodes depend only on ε_α and the phase count), interleaved per segment, and the
+ * tangents at the deflection nodes, tabulated in p like everything else. */
+static gd_status ld_build(pe_state *st, const gd_pair *pair, const double *grid, size_t n,
+                          size_t home, gd_error *err) {
+  gd_status rc = GD_OK;
+  st->ld_home = home;
+  st->ld_home_own = 1;
   const size_t nn = st->n_node, ns = (size_t)st->n_slot, nt = n;
   st->n_col = n;
   st->ld_force = malloc(n * sizeof *st->ld_force);
@@ -543,18 +594,65 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const gd_stiffness_
   return rc;
 }
 
+static gd_status kz_alloc(const gd_pair *pair, const double *torques, size_t n_torque,
+                          gd_kz_tables **out, gd_error *err);
+
+/* With load_dependent: the grid first, then the configured torque's state (s, the home
+ * column) and the other columns' tables in one pe_build_many (the tooth compliances once
+ * per phase for all torques), then the force-deflection relation. */
 static gd_status pe_create(gd_stiffness *s, const gd_pair *pair, const gd_stiffness_params *params,
                            gd_error *err) {
-  gd_status rc = pe_build(s, pair, params->mods, params->torque, GD_PE_PHASES, err);
-  if (rc == GD_OK && params->load_dependent) {
-    rc = ld_build(s->state, pair, params, GD_PE_PHASES, err);
-    if (rc != GD_OK) {
-      gd_error_prefix(err, "mesh_stiffness.model potential_energy: ");
-      return rc;
-    }
-    s->load_dependent = 1;
+  if (!params->load_dependent) {
+    return pe_build(s, pair, params->mods, params->torque, GD_PE_PHASES, err);
   }
-  return rc;
+  gd_status rc = pe_check(pair, params->torque, err);
+  if (rc != GD_OK) {
+    return rc;
+  }
+  double grid[GD_PE_MAX_GRID];
+  size_t n = 0;
+  rc = ld_grid(params, grid, &n, err);
+  /* the configured torque's column is s itself: tables only for the other torques */
+  gd_stiffness *all[GD_PE_MAX_GRID];
+  double torques[GD_PE_MAX_GRID];
+  size_t n_all = 1, home = 0;
+  int have_home = 0;
+  all[0] = s;
+  torques[0] = params->torque;
+  for (size_t i = 0; rc == GD_OK && i < n; ++i) {
+    if (!have_home && grid[i] == params->torque) {
+      home = i;
+      have_home = 1;
+    } else {
+      torques[n_all++] = grid[i];
+    }
+  }
+  gd_kz_tables *ld = NULL;
+  if (rc == GD_OK && n_all > 1) {
+    rc = kz_alloc(pair, torques + 1, n_all - 1, &ld, err);
+    for (size_t i = 1; rc == GD_OK && i < n_all; ++i) {
+      all[i] = ld->k[i - 1];
+    }
+  }
+  if (rc == GD_OK) {
+    rc = pe_build_many(all, torques, n_all, pair, params->mods, GD_PE_PHASES, err);
+    if (s->state != NULL) {
+      ((pe_state *)s->state)->ld = ld; /* owned by the state from here */
+      ld = NULL;
+    }
+    if (rc != GD_OK) {
+      gd_kz_tables_destroy(&ld);
+      return rc; /* named by pe_build_many */
+    }
+    rc = ld_build(s->state, pair, grid, n, home, err);
+  }
+  gd_kz_tables_destroy(&ld);
+  if (rc != GD_OK) {
+    gd_error_prefix(err, "mesh_stiffness.model potential_energy: ");
+    return rc;
+  }
+  s->load_dependent = 1;
+  return GD_OK;
 }
 
 /* The grid at one phase, evaluated lazily and kept for all pairs of a flank (they share the
@@ -777,12 +875,10 @@ gd_status gd_kz_tables_create(const gd_pair *pair, const double *torques, size_t
   return gd_kz_tables_create_mods(pair, NULL, torques, n_torque, n_phase, out, err);
 }
 
-gd_status gd_kz_tables_create_mods(const gd_pair *pair, const gd_mesh_mods *mods,
-                                   const double *torques, size_t n_torque, size_t n_phase,
-                                   gd_kz_tables **out, gd_error *err) {
-  if (out == NULL) {
-    return gd_error_set(err, GD_EINVAL, "gd_kz_tables_create: out is NULL");
-  }
+/* Tables for n_torque torques (checked: > 0, increasing) with empty shells of this model
+ * (pe_build_many fills their states). */
+static gd_status kz_alloc(const gd_pair *pair, const double *torques, size_t n_torque,
+                          gd_kz_tables **out, gd_error *err) {
   *out = NULL;
   if (pair == NULL || torques == NULL || n_torque == 0) {
     return gd_error_set(err, GD_EINVAL, "gd_kz_tables_create: needs a pair and >= 1 torque");
@@ -806,7 +902,6 @@ gd_status gd_kz_tables_create_mods(const gd_pair *pair, const gd_mesh_mods *mods
     return gd_error_set(err, GD_ENOMEM, "gd_kz_tables_create: out of memory");
   }
   memcpy(t->torque, torques, n_torque * sizeof *t->torque);
-  const size_t nph = n_phase > 0 ? n_phase : GD_PE_PHASES;
   for (size_t i = 0; i < n_torque; ++i) {
     gd_stiffness *s = calloc(1, sizeof *s);
     if (s == NULL) {
@@ -816,11 +911,27 @@ gd_status gd_kz_tables_create_mods(const gd_pair *pair, const gd_mesh_mods *mods
     s->type = &gd_stiffness_type_potential_energy;
     s->pair = pair;
     t->k[i] = s;
-    gd_status st = pe_build(s, pair, mods, torques[i], nph, err);
-    if (st != GD_OK) {
-      gd_kz_tables_destroy(&t);
-      return st;
-    }
+  }
+  *out = t;
+  return GD_OK;
+}
+
+gd_status gd_kz_tables_create_mods(const gd_pair *pair, const gd_mesh_mods *mods,
+                                   const double *torques, size_t n_torque, size_t n_phase,
+                                   gd_kz_tables **out, gd_error *err) {
+  if (out == NULL) {
+    return gd_error_set(err, GD_EINVAL, "gd_kz_tables_create: out is NULL");
+  }
+  gd_kz_tables *t = NULL;
+  gd_status rc = kz_alloc(pair, torques, n_torque, &t, err);
+  if (rc != GD_OK) {
+    return rc;
+  }
+  rc = pe_build_many(t->k, t->torque, n_torque, pair, mods, n_phase > 0 ? n_phase : GD_PE_PHASES,
+                     err);
+  if (rc != GD_OK) {
+    gd_kz_tables_destroy(&t);
+    return rc;
   }
   *out = t;
   return GD_OK;

@@ -152,6 +152,42 @@ static void test_kz_tables(void **state) {
   gd_pair_destroy(&pair);
 }
 
+/* Tables over several torques share the tooth compliances (load independent) between the
+ * torques and compute the load sharing per torque (model_potential_energy.c,
+ * pe_build_many): at every grid torque they must be the single-torque model bit for bit,
+ * with and without tip relief (the separations enter the load sharing only). */
+static void test_kz_tables_exact(void **state) {
+  (void)state;
+  gd_pair *pair = gd_test_pair_new(gd_test_hcr_pair());
+  gd_error err = {0};
+  const double torques[] = {100.0, 500.0, 2000.0};
+  gd_mesh_mods mods;
+  memset(&mods, 0, sizeof mods);
+  mods.gear[GD_PINION].tip_relief = 10e-6;
+  mods.gear[GD_GEAR].tip_relief = 8e-6;
+  for (int relief = 0; relief < 2; ++relief) {
+    const gd_mesh_mods *mp = relief ? &mods : NULL;
+    gd_kz_tables *t = NULL;
+    assert_int_equal(gd_kz_tables_create_mods(pair, mp, torques, 3, 0, &t, &err), GD_OK);
+    for (int i = 0; i < 3; ++i) {
+      gd_stiffness_params sp = {.model = "potential_energy", .torque = torques[i], .mods = mp};
+      gd_stiffness *s = NULL;
+      assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_OK);
+      for (int k = 0; k < 512; ++k) {
+        const double p = (k + 0.25) / 512.0;
+        const double a = gd_kz_tables_eval(t, p, torques[i]), b = gd_stiffness_eval(s, p);
+        if (a != b) {
+          fail_msg("relief %d, torque %g, phase %g: table %.17g, model %.17g", relief,
+                   torques[i], p, a, b);
+        }
+      }
+      gd_stiffness_destroy(&s);
+    }
+    gd_kz_tables_destroy(&t);
+  }
+  gd_pair_destroy(&pair);
+}
+
 /* The input file selects the model and gives its torque (load.torque_Nm, N·m). */
 static void test_from_config(void **state) {
   (void)state;
@@ -181,6 +217,7 @@ int main(void) {
       cmocka_unit_test(test_model_matches_load_sharing),
       cmocka_unit_test(test_model_errors),
       cmocka_unit_test(test_kz_tables),
+      cmocka_unit_test(test_kz_tables_exact),
       cmocka_unit_test(test_from_config),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
