@@ -655,88 +655,100 @@ static gd_status pe_create(gd_stiffness *s, const gd_pair *pair, const gd_stiffn
   return GD_OK;
 }
 
-/* The grid at one phase, evaluated lazily and kept for all pairs of a flank (they share the
- * phase): k_i = k(p, T_i) from the cubics kc at offset d, and per bracket i >= 1 the
- * width h_i = X_i − X_{i−1} and g_i = k_i / D_i, D_i = F_i k_{i−1} − F_{i−1} k_i, so that
- * t = (x − X_{i−1}) / h_i = (x k_{i−1} − F_{i−1}) g_i: two independent divisions per
- * bracket (none per pair), instead of X_{i−1}, X_i and then 1 / h_i in a row; bit i of the
- * masks: known. */
+/* Where a deflection x lies in the force-deflection relation at one phase (segment s,
+ * offset d): its bracket i, X_{i−1} < x <= X_i among the points X_i = F_i / k_i of the grid
+ * (X_{−1} = 0; i = n above the last point), and what the segment of that bracket needs of x.
+ * It depends only on x and the phase, so the pairs of a flank at the same deflection
+ * (error-free pairs: all of them) share it. */
+typedef enum { GD_LD_BELOW = 0, GD_LD_INSIDE = 1, GD_LD_ABOVE = 2 } ld_kind;
 typedef struct {
-  const double *kc;
-  double d;
-  uint64_t have_k, have_b;
-  double k[GD_PE_MAX_GRID], h[GD_PE_MAX_GRID], g[GD_PE_MAX_GRID];
-} ld_cols;
+  ld_kind kind;
+  size_t i;
+  double d;    /**< offset in the segment, cycles */
+  double x;
+  double k0;   /**< GD_LD_BELOW: k_0 */
+  double t, h; /**< GD_LD_INSIDE: t = (x − X_{i−1}) / h, h = X_i − X_{i−1} */
+  double dx;   /**< GD_LD_ABOVE: x − X_{n−1} */
+} ld_pos;
 
-static inline void ld_cols_init(ld_cols *c, const double *kc, double d) {
-  c->kc = kc;
-  c->d = d;
-  c->have_k = c->have_b = 0;
-}
-static inline double ld_k(ld_cols *c, size_t i) {
-  const uint64_t bit = (uint64_t)1 << i;
-  if (!(c->have_k & bit)) {
-    c->k[i] = gd_cubic_eval(c->kc + i * GD_CUBIC_N, c->d);
-    c->have_k |= bit;
-  }
-  return c->k[i];
-}
-static inline void ld_bracket_consts(const pe_state *st, ld_cols *c, size_t i) { /* i >= 1 */
-  const uint64_t bit = (uint64_t)1 << i;
-  if (!(c->have_b & bit)) {
-    const double k1 = ld_k(c, i), k0 = ld_k(c, i - 1);
-    const double dd = st->ld_force[i] * k0 - st->ld_force[i - 1] * k1;
-    c->g[i] = k1 / dd;
-    c->h[i] = dd / (k1 * k0);
-    c->have_b |= bit;
-  }
-}
-
-/* The bracket of deflection x among the points X_i = F_i / k_i of the grid at one phase:
- * returns i with X_{i−1} < x <= X_i (X_{−1} = 0), or n above the last point. The walk
- * starts at the configured torque's column (the deflections stay near it) and needs no
- * division (x <= X_i ⟺ x k_i <= F_i). */
-static inline size_t ld_bracket(const pe_state *st, ld_cols *c, double x) {
+/* The bracket walk starts at the configured torque's column (the deflections stay near it)
+ * and needs no division (x <= X_i ⟺ x k_i <= F_i); k_i = k(p, T_i) from the cubics kc of
+ * the segment. Inside the grid, with D_i = F_i k_{i−1} − F_{i−1} k_i, h = D_i / (k_i k_{i−1})
+ * and t = (x k_{i−1} − F_{i−1}) k_i / D_i: two independent divisions (none per pair). */
+static inline void ld_locate(const pe_state *st, const double *kc, double d, double x,
+                             ld_pos *q) {
   const size_t n = st->n_col;
   const double *f = st->ld_force;
   size_t i = st->ld_home;
-  while (i < n && x * ld_k(c, i) > f[i]) {
-    ++i;
+  double ki = gd_cubic_eval(kc + i * GD_CUBIC_N, d), km = 0.0;
+  if (x * ki > f[i]) { /* up: X_i < x */
+    do {
+      km = ki;
+      ++i;
+      if (i == n) {
+        break;
+      }
+      ki = gd_cubic_eval(kc + i * GD_CUBIC_N, d);
+    } while (x * ki > f[i]);
+  } else { /* down while x <= X_{i−1} */
+    while (i > 0) {
+      km = gd_cubic_eval(kc + (i - 1) * GD_CUBIC_N, d);
+      if (!(x * km <= f[i - 1])) {
+        break;
+      }
+      --i;
+      ki = km;
+    }
   }
-  while (i > 0 && x * ld_k(c, i - 1) <= f[i - 1]) {
-    --i;
+  q->i = i;
+  q->d = d;
+  q->x = x;
+  if (i == n) {
+    q->kind = GD_LD_ABOVE;
+    const double x_last = f[n - 1] / km;
+    q->dx = x - x_last;
+  } else if (i == 0) {
+    q->kind = GD_LD_BELOW;
+    q->k0 = ki;
+  } else {
+    q->kind = GD_LD_INSIDE;
+    const double dd = f[i] * km - f[i - 1] * ki;
+    const double g = ki / dd;
+    q->h = dd / (ki * km);
+    q->t = (x * km - f[i - 1]) * g;
   }
-  return i;
 }
 
-/* The relation through (X_i, Y_i) with tangents M_i there: the secant line through the
- * origin below X_0, cubic Hermite on every bracket above (C1), the straight line of the
- * last tangent above X_{n−1}. Y_i and M_i are given as cubics in p (offset d):
+/* The relation through (X_i, Y_i) with tangents M_i there at the position q: the secant
+ * line through the origin below X_0, cubic Hermite on every bracket above (C1), the
+ * straight line of the last tangent above X_{n−1}. Y_i and M_i are given as cubics in p:
  * Y_i = F_i · yc_i (yc NULL: Y_i = F_i) with stride y_stride between columns, M_i from mc
  * with stride m_stride. */
-static inline double ld_relation(const pe_state *st, ld_cols *c, size_t i, double x,
-                                 const double *yc, size_t y_stride, const double *mc,
-                                 size_t m_stride) {
-  const size_t n = st->n_col;
-  const double *f = st->ld_force, d = c->d;
-  if (i == n) {
+static inline double ld_value(const pe_state *st, const ld_pos *q, const double *yc,
+                              size_t y_stride, const double *mc, size_t m_stride) {
+  const size_t i = q->i;
+  const double *f = st->ld_force, d = q->d;
+  switch (q->kind) {
+  case GD_LD_ABOVE: {
     const double y_last =
-        yc != NULL ? f[n - 1] * gd_cubic_eval(yc + (n - 1) * y_stride, d) : f[n - 1];
-    const double x_last = f[n - 1] / ld_k(c, n - 1);
-    return y_last + gd_cubic_eval(mc + (n - 1) * m_stride, d) * (x - x_last);
+        yc != NULL ? f[i - 1] * gd_cubic_eval(yc + (i - 1) * y_stride, d) : f[i - 1];
+    return y_last + gd_cubic_eval(mc + (i - 1) * m_stride, d) * q->dx;
   }
-  if (i == 0) { /* Y_0 x / X_0 = (Y_0 / F_0) k_0 x */
-    return (yc != NULL ? gd_cubic_eval(yc, d) : 1.0) * ld_k(c, 0) * x;
+  case GD_LD_BELOW: /* Y_0 x / X_0 = (Y_0 / F_0) k_0 x */
+    return (yc != NULL ? gd_cubic_eval(yc, d) : 1.0) * q->k0 * q->x;
+  case GD_LD_INSIDE:
+  default: {
+    const double y1 = yc != NULL ? f[i] * gd_cubic_eval(yc + i * y_stride, d) : f[i];
+    const double y0 =
+        yc != NULL ? f[i - 1] * gd_cubic_eval(yc + (i - 1) * y_stride, d) : f[i - 1];
+    const double m0 = gd_cubic_eval(mc + (i - 1) * m_stride, d);
+    const double m1 = gd_cubic_eval(mc + i * m_stride, d);
+    /* cubic Hermite in t with end values y0, y1 and tangents m0, m1 */
+    const double h = q->h, t = q->t, dy = y1 - y0;
+    const double a = h * m0, b = h * m1;
+    return y0 + t * (a + t * ((3.0 * dy - 2.0 * a - b) + t * (a + b - 2.0 * dy)));
   }
-  ld_bracket_consts(st, c, i);
-  const double y1 = yc != NULL ? f[i] * gd_cubic_eval(yc + i * y_stride, d) : f[i];
-  const double y0 = yc != NULL ? f[i - 1] * gd_cubic_eval(yc + (i - 1) * y_stride, d) : f[i - 1];
-  const double m0 = gd_cubic_eval(mc + (i - 1) * m_stride, d);
-  const double m1 = gd_cubic_eval(mc + i * m_stride, d);
-  /* cubic Hermite in t = (x − X_{i−1}) / h with end values y0, y1 and tangents m0, m1 */
-  const double h = c->h[i], t = (x * c->k[i - 1] - f[i - 1]) * c->g[i], dy = y1 - y0;
-  const double a = h * m0, b = h * m1;
-  return y0 + t * (a + t * ((3.0 * dy - 2.0 * a - b) + t * (a + b - 2.0 * dy)));
+  }
 }
 
 /* F(p, x): the mesh relation through (X_i, F_i). */
@@ -744,10 +756,9 @@ static double pe_load_force(const void *state, double p, double x) {
   const pe_state *st = state;
   const size_t n = st->n_col;
   const size_t s = pe_segment(st, p);
-  ld_cols c;
-  ld_cols_init(&c, st->ld_kc + s * n * GD_CUBIC_N, p - st->node_p[s]);
-  const size_t i = ld_bracket(st, &c, x);
-  return ld_relation(st, &c, i, x, NULL, 0, st->ld_tc + s * n * GD_CUBIC_N, GD_CUBIC_N);
+  ld_pos q;
+  ld_locate(st, st->ld_kc + s * n * GD_CUBIC_N, p - st->node_p[s], x, &q);
+  return ld_value(st, &q, NULL, 0, st->ld_tc + s * n * GD_CUBIC_N, GD_CUBIC_N);
 }
 
 static int pe_pairs(const void *state, double phase) {
@@ -776,24 +787,29 @@ static double pe_pair(const void *state, double a) {
 }
 
 /* The load-dependent forces of the pairs of one flank (segment s at offset d, slot of pair
- * j: slot0 + j): through (X_i, σ_ij F_i) on the same brackets as pe_load_force, the grid
- * columns evaluated once for all pairs. Out of line: the κ-only callers stay small. */
+ * j: slot0 + j): through (X_i, σ_ij F_i) on the same brackets as pe_load_force, the
+ * position located once for pairs at the same deflection. Out of line: the κ-only callers
+ * stay small. */
 static void pe_pairs_ld(const pe_state *st, size_t s, double d, int slot0, int n,
                         const double *u, const double *kappa, double *force) {
   const size_t nc = st->n_col, ns = (size_t)st->n_slot;
   const double *sig = st->ld_sigc + s * nc * ns * GD_CUBIC_N;
   const double *tau = st->ld_tauc + s * nc * ns * GD_CUBIC_N;
-  ld_cols c;
-  ld_cols_init(&c, st->ld_kc + s * nc * GD_CUBIC_N, d);
+  const double *kc = st->ld_kc + s * nc * GD_CUBIC_N;
+  ld_pos q;
+  int located = 0;
   for (int j = 0; j < n; ++j) {
     if (!(u[j] > 0.0) || !(kappa[j] > 0.0)) {
       force[j] = 0.0;
       continue;
     }
+    if (!located || u[j] != q.x) {
+      ld_locate(st, kc, d, u[j], &q);
+      located = 1;
+    }
     const size_t slot = (size_t)(slot0 + j);
-    const size_t i = ld_bracket(st, &c, u[j]);
-    force[j] = ld_relation(st, &c, i, u[j], sig + slot * GD_CUBIC_N, ns * GD_CUBIC_N,
-                           tau + slot * GD_CUBIC_N, ns * GD_CUBIC_N);
+    force[j] = ld_value(st, &q, sig + slot * GD_CUBIC_N, ns * GD_CUBIC_N,
+                        tau + slot * GD_CUBIC_N, ns * GD_CUBIC_N);
   }
 }
 
