@@ -211,27 +211,32 @@ static double friction_mu(const gd_friction *f, double pinion_speed, const gd_co
   return table_mu(f, c->position, q);
 }
 
-/* Adds the friction of pair j (age w + j) carrying `load` N to out. */
-static inline void add_pair(const gd_friction *f, double w, int j, double pinion_speed,
-                            double load, gd_friction_eval_result *out) {
+/* Adds the friction force ff of a pair at radii rho1, rho2 with µ = mu to out. */
+static inline void add_force(double mu, double load, double rho1, double rho2, double sliding,
+                             gd_friction_eval_result *out) {
+  const double ff = mu * load * sign_of(sliding); /* friction force on the pinion's flank
+                                                     opposes u1 − u2 */
+  out->moment1 += ff * rho1;
+  out->moment2 += ff * rho2;
+  out->power += mu * load * fabs(sliding);
+}
+
+/* µ of the law itself for a tabulated law outside its table (a pair load above it). */
+static __attribute__((noinline)) double law_mu(const gd_friction *f, double s,
+                                               double pinion_speed, double load) {
+  gd_contact_kin c;
+  gd_contact_kinematics(&f->path, s, pinion_speed, load, &c);
+  return f->type->coefficient(&f->law, &c);
+}
+
+/* add_pair without the table (no table at this speed, or no load): out of line, so that
+ * the tabulated case inlines into the right-hand side's loop. */
+static __attribute__((noinline)) void add_pair_untabulated(const gd_friction *f, double s,
+                                                           double pinion_speed, double load,
+                                                           gd_friction_eval_result *out) {
   const gd_contact_path *path = &f->path;
-  const double s = path->s_start + (w + (double)j) * path->base_pitch;
   double mu, rho1, rho2, sliding;
-  if (f->tab_speed == pinion_speed && load > 0.0) {
-    /* the tabulated law: only the radii and the sliding velocity (computed as
-     * gd_contact_kinematics does, same roundings) and √F_j */
-    rho1 = s;
-    rho2 = path->line_length - s;
-    sliding = pinion_speed * rho1 - pinion_speed * path->speed_ratio * rho2;
-    const double q = sqrt(load);
-    if (q <= f->tab_q_max) {
-      mu = table_mu(f, s, q);
-    } else {
-      gd_contact_kin c;
-      gd_contact_kinematics(path, s, pinion_speed, load, &c);
-      mu = f->type->coefficient(&f->law, &c);
-    }
-  } else if (f->type->uses_contact) {
+  if (f->type->uses_contact) {
     gd_contact_kin c;
     gd_contact_kinematics(path, s, pinion_speed, load, &c);
     rho1 = c.rho1;
@@ -248,11 +253,26 @@ static inline void add_pair(const gd_friction *f, double w, int j, double pinion
     c.load = load;
     mu = f->type->coefficient(&f->law, &c);
   }
-  const double ff = mu * load * sign_of(sliding); /* friction force on the pinion's flank
-                                                     opposes u1 − u2 */
-  out->moment1 += ff * rho1;
-  out->moment2 += ff * rho2;
-  out->power += mu * load * fabs(sliding);
+  add_force(mu, load, rho1, rho2, sliding, out);
+}
+
+/* Adds the friction of pair j (age w + j) carrying `load` N to out. */
+static inline void add_pair(const gd_friction *f, double w, int j, double pinion_speed,
+                            double load, gd_friction_eval_result *out) {
+  const gd_contact_path *path = &f->path;
+  const double s = path->s_start + (w + (double)j) * path->base_pitch;
+  if (!(f->tab_speed == pinion_speed && load > 0.0)) {
+    add_pair_untabulated(f, s, pinion_speed, load, out);
+    return;
+  }
+  /* the tabulated law: only the radii and the sliding velocity (computed as
+   * gd_contact_kinematics does, same roundings) and √F_j */
+  const double rho1 = s;
+  const double rho2 = path->line_length - s;
+  const double sliding = pinion_speed * rho1 - pinion_speed * path->speed_ratio * rho2;
+  const double q = sqrt(load);
+  const double mu = q <= f->tab_q_max ? table_mu(f, s, q) : law_mu(f, s, pinion_speed, load);
+  add_force(mu, load, rho1, rho2, sliding, out);
 }
 
 void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, double mesh_force,
@@ -270,27 +290,29 @@ void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, d
     return;
   }
   const double per_weight = mesh_force / total;
+  gd_friction_eval_result sum = {0.0, 0.0, 0.0, n}; /* local: see gd_friction_eval_loads */
   for (int j = 0; j < n; ++j) {
-    add_pair(f, w, j, pinion_speed, weight[j] * per_weight, out);
+    add_pair(f, w, j, pinion_speed, weight[j] * per_weight, &sum);
   }
+  *out = sum;
 }
 
 void gd_friction_eval_loads(const gd_friction *f, double phase, double pinion_speed,
                             const double *load, int n, gd_friction_eval_result *out) {
-  out->moment1 = 0.0;
-  out->moment2 = 0.0;
-  out->power = 0.0;
-  out->pairs = 0;
+  /* a local sum (registers, no stores through out per pair), the same additions in the
+   * same order */
+  gd_friction_eval_result sum = {0.0, 0.0, 0.0, 0};
   const double w = gd_phase_wrap(phase);
   for (int j = 0; j < n && j < GD_FRICTION_MAX_PAIRS; ++j) {
     if (w + (double)j >= f->path.contact_ratio) {
       break;
     }
     if (load[j] > 0.0) {
-      add_pair(f, w, j, pinion_speed, load[j], out);
-      out->pairs++;
+      add_pair(f, w, j, pinion_speed, load[j], &sum);
+      sum.pairs++;
     }
   }
+  *out = sum;
 }
 
 int gd_friction_pair(const gd_friction *f, double phase, double pinion_speed, double mesh_force,
