@@ -275,16 +275,13 @@ static inline void add_pair(const gd_friction *f, double w, int j, double pinion
   add_force(mu, load, rho1, rho2, sliding, out);
 }
 
-void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, double mesh_force,
-                      gd_friction_eval_result *out) {
+/* gd_friction_eval at wrapped phase w with the pairs' weights given (n pairs, Σ = total). */
+static inline void eval_weighted(const gd_friction *f, double w, double pinion_speed,
+                                 double mesh_force, const double *weight, int n, double total,
+                                 gd_friction_eval_result *out) {
   out->moment1 = 0.0;
   out->moment2 = 0.0;
   out->power = 0.0;
-  out->pairs = 0;
-  const double w = gd_phase_wrap(phase);
-  double weight[GD_FRICTION_MAX_PAIRS];
-  double total = 0.0;
-  const int n = pair_weights(f, w, weight, &total);
   out->pairs = n;
   if (!(mesh_force > 0.0) || !(total > 0.0)) {
     return;
@@ -295,6 +292,36 @@ void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, d
     add_pair(f, w, j, pinion_speed, weight[j] * per_weight, &sum);
   }
   *out = sum;
+}
+
+void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, double mesh_force,
+                      gd_friction_eval_result *out) {
+  const double w = gd_phase_wrap(phase);
+  double weight[GD_FRICTION_MAX_PAIRS];
+  double total = 0.0;
+  const int n = pair_weights(f, w, weight, &total);
+  eval_weighted(f, w, pinion_speed, mesh_force, weight, n, total, out);
+}
+
+void gd_friction_eval_kappa(const gd_friction *f, double phase, double pinion_speed,
+                            double mesh_force, const double *kappa, int n_kappa,
+                            gd_friction_eval_result *out) {
+  const double w = gd_phase_wrap(phase);
+  int n = 0; /* the pairs gd_stiffness_pair_weights counts */
+  while (n < f->max_pairs && w + (double)n < f->path.contact_ratio) {
+    ++n;
+  }
+  if (n > n_kappa) {
+    gd_friction_eval(f, phase, pinion_speed, mesh_force, out);
+    return;
+  }
+  double weight[GD_FRICTION_MAX_PAIRS];
+  double total = 0.0;
+  for (int j = 0; j < n; ++j) { /* gd_stiffness_pair_weights' rule */
+    weight[j] = kappa[j] < 0.0 ? 1.0 : kappa[j];
+    total += weight[j];
+  }
+  eval_weighted(f, w, pinion_speed, mesh_force, weight, n, total, out);
 }
 
 void gd_friction_eval_loads(const gd_friction *f, double phase, double pinion_speed,

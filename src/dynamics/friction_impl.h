@@ -46,6 +46,14 @@ double gd_friction_xk_eval(const gd_friction_law *law, double slide_roll, double
 /** Fills the Xu–Kahraman constants from ν0 (Pa·s) and S (m). */
 void gd_friction_xk_prepare(double viscosity, double roughness, gd_friction_law *law);
 
+/** gd_friction_eval with the stiffness weights of the pairs computed by the caller at the
+ *  same phase (kappa[j] = κ(frac(phase) + j), j < n_kappa, e.g. by gd_stiffness_mesh_eval
+ *  with the mesh force's table lookup): the same result, bit for bit, without a second
+ *  lookup; more pairs in contact than n_kappa: gd_friction_eval. */
+void gd_friction_eval_kappa(const gd_friction *f, double phase, double pinion_speed,
+                            double mesh_force, const double *kappa, int n_kappa,
+                            gd_friction_eval_result *out);
+
 /* Table of µ(s, q) at one speed (gd_friction_set_speed), q = √F_j the square root of the
  * pair load: nodes at the pitch point and uniformly on both sides of it (µ has a kink
  * there), uniform in q from 0 to √(max pair load); bilinear interpolation. At a position s

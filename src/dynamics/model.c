@@ -7,7 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "stiffness/stiffness_impl.h" /* gd_stiffness_load_force */
+#include "dynamics/friction_impl.h"   /* gd_friction_eval_kappa */
+#include "stiffness/stiffness_impl.h" /* gd_stiffness_load_force, gd_stiffness_mesh_eval */
 
 enum { GD_EVENT_FLANK = 0, GD_EVENT_BACK = 1 };
 
@@ -232,6 +233,11 @@ static double model_force_load_dependent(const gd_model *m, const gd_kin *q) {
   }
 }
 
+/* Pairs whose stiffness weights the lumped rhs gets with the mesh stiffness for friction
+ * (ε_α < 4 for every model that resolves pairs, gd_mesh_create; more pairs: friction's own
+ * lookup). */
+#define GD_LUMPED_KAPPA_PAIRS 4
+
 /* The lumped rhs; `plain` (a constant in each caller, so the branches fold away): no
  * friction and a force linear in x — the same arithmetic without the general form's
  * branches and friction result. */
@@ -240,18 +246,42 @@ model_rhs_impl(double t, const double *y, double *dydt, const gd_model *m, int p
   gd_kin q;
   model_kinematics(m, t, y, &q);
   double f = 0.0;
+  double kappa[GD_LUMPED_KAPPA_PAIRS];
+  int n_kappa = 0;
   if (m->contact != GD_CONTACT_LOSS) {
-    model_mesh_coeffs(m, &q);
-    f = (!plain && m->load_dependent)
-            ? model_force_load_dependent(m, &q)
-            : gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
+    if (!plain && !m->win_linear) {
+      /* k, the load-dependent force and friction's pair weights at one phase from one table
+       * lookup (gd_stiffness_mesh_eval: the values of the separate calls below) */
+      q.pk = model_window_phase(m, q.phase);
+      const int back = m->contact == GD_CONTACT_BACK;
+      double fe = 0.0;
+      n_kappa = m->friction != NULL ? GD_LUMPED_KAPPA_PAIRS : 0;
+      q.k = gd_stiffness_mesh_eval(m->stiffness, q.pk, back ? -(q.x + m->backlash) : q.x,
+                                   m->load_dependent ? &fe : NULL, n_kappa,
+                                   n_kappa > 0 ? kappa : NULL);
+      q.c = m->c_per_k * q.k + m->c_fixed;
+      if (m->load_dependent) {
+        f = (back ? -fe : fe) + q.c * q.xdot; /* model_force_load_dependent */
+      } else {
+        f = gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
+      }
+    } else {
+      model_mesh_coeffs(m, &q);
+      f = (!plain && m->load_dependent)
+              ? model_force_load_dependent(m, &q)
+              : gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
+    }
   }
   dydt[0] = y[2];
   dydt[1] = y[3];
   gd_friction_eval_result fr = {0.0, 0.0, 0.0, 0};
   const int friction = !plain && m->friction != NULL;
   if (friction && f > 0.0) {
-    gd_friction_eval(m->friction, q.pk, m->speed, f, &fr);
+    if (n_kappa > 0) {
+      gd_friction_eval_kappa(m->friction, q.pk, m->speed, f, kappa, n_kappa, &fr);
+    } else {
+      gd_friction_eval(m->friction, q.pk, m->speed, f, &fr);
+    }
   }
   gd_model_accelerations(m, f, friction, fr.moment1, fr.moment2, dydt);
   return 0;

@@ -859,6 +859,38 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
   pe_pairs_ld(st, s, d, slot0, n, u, kappa, force);
 }
 
+/* k, the mesh force F(p, x) and the pairs' κ_j at one wrapped phase p with one segment
+ * lookup: the arithmetic of pe_eval, gd_stiffness_load_force / pe_load_force and the usual
+ * case of pe_pairs_eval. */
+static double pe_mesh_eval(const void *state, double p, double x, double *force, int n,
+                           double *kappa) {
+  const pe_state *st = state;
+  const size_t s = pe_segment(st, p);
+  const double d = p - st->node_p[s];
+  const double k = gd_cubic_eval(st->kc + s * GD_CUBIC_N, d);
+  if (force != NULL) {
+    const size_t nc = st->n_col;
+    if (!(x > 0.0)) {
+      *force = 0.0;
+    } else if (nc == 0) {
+      *force = k * x;
+    } else {
+      ld_pos q;
+      ld_locate(st, st->ld_kc + s * nc * GD_CUBIC_N, d, x, &q);
+      *force = ld_value(st, &q, NULL, 0, st->ld_tc + s * nc * GD_CUBIC_N, GD_CUBIC_N);
+    }
+  }
+  if (kappa != NULL) {
+    const int ns = st->n_slot;
+    const double *kap = st->kapc + s * (size_t)ns * GD_CUBIC_N;
+    for (int j = 0; j < n; ++j) {
+      kappa[j] = j < ns && p + (double)j < st->eps ? gd_cubic_eval(kap + j * GD_CUBIC_N, d)
+                                                    : 0.0;
+    }
+  }
+  return k;
+}
+
 const gd_stiffness_type gd_stiffness_type_potential_energy = {
     .name = "potential_energy",
     .create = pe_create,
@@ -869,6 +901,7 @@ const gd_stiffness_type gd_stiffness_type_potential_energy = {
     .pair_stiffness = pe_pair,
     .load_force = pe_load_force,
     .pairs_eval = pe_pairs_eval,
+    .mesh_eval = pe_mesh_eval,
 };
 
 /* ---- Tables over a torque grid ------------------------------------------------------- */

@@ -156,3 +156,18 @@ double gd_stiffness_load_force(const gd_stiffness *s, double phase, double x) {
   }
   return s->type->load_force(s->state, p, x);
 }
+
+double gd_stiffness_mesh_eval(const gd_stiffness *s, double phase, double x, double *force,
+                              int n, double *kappa) {
+  const double p = gd_phase_wrap(phase);
+  if (s->type->mesh_eval != NULL) {
+    return s->type->mesh_eval(s->state, p, x, force, n, kappa);
+  }
+  if (force != NULL) {
+    *force = gd_stiffness_load_force(s, p, x);
+  }
+  if (kappa != NULL) {
+    gd_stiffness_pairs_eval(s, p, n, NULL, kappa, NULL);
+  }
+  return s->type->eval(s->state, p);
+}

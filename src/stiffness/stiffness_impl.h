@@ -47,6 +47,9 @@ struct gd_stiffness_type {
    *  (gd_stiffness_pairs_eval). */
   void (*pairs_eval)(const void *state, double age0, int n, const double *u, double *kappa,
                      double *force);
+  /** Optional: gd_stiffness_mesh_eval at a wrapped phase p with one table lookup. */
+  double (*mesh_eval)(const void *state, double p, double x, double *force, int n,
+                      double *kappa);
 };
 
 /** Stiffness of one tooth pair that entered contact `age` mesh cycles ago, N/m, or −1 if the
@@ -87,6 +90,14 @@ int gd_stiffness_load_dependent(const gd_stiffness *s);
  *  T_i / r_b1), through the origin below the first, the last segment extended above the
  *  last. Without load dependence: k(phase) x. Pure, thread-safe. */
 double gd_stiffness_load_force(const gd_stiffness *s, double phase, double x);
+
+/** Everything the lumped right-hand side asks of the model at one phase, with one table
+ *  lookup where the model has mesh_eval: returns k(phase), N/m (gd_stiffness_eval); if force
+ *  is not NULL, *force = gd_stiffness_load_force(phase, x); if kappa is not NULL, kappa[j]
+ *  for j < n as gd_stiffness_pairs_eval(frac(phase), n, NULL, kappa, NULL) (the friction's
+ *  load-share weights). The same values as those calls, bit for bit. Pure, thread-safe. */
+double gd_stiffness_mesh_eval(const gd_stiffness *s, double phase, double x, double *force,
+                              int n, double *kappa);
 
 /* ---- C1 piecewise-cubic Hermite tables (hermite.c) ---------------------------------- */
 
