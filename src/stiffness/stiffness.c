@@ -107,12 +107,8 @@ double gd_stiffness_pair_stiffness(const gd_stiffness *s, double age) {
   return s->type->pair_stiffness(s->state, age);
 }
 
-void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n, const double *u,
-                             double *kappa, double *force) {
-  if (s->type->pairs_eval != NULL) {
-    s->type->pairs_eval(s->state, age0, n, u, kappa, force);
-    return;
-  }
+void gd_stiffness_pairs_eval_generic(const gd_stiffness *s, double age0, int n, const double *u,
+                                     double *kappa, double *force) {
   for (int j = 0; j < n; ++j) {
     kappa[j] = gd_stiffness_pair_stiffness(s, age0 + (double)j);
     if (u != NULL && force != NULL) {
@@ -157,12 +153,8 @@ double gd_stiffness_load_force(const gd_stiffness *s, double phase, double x) {
   return s->type->load_force(s->state, p, x);
 }
 
-double gd_stiffness_mesh_eval(const gd_stiffness *s, double phase, double x, double *force,
-                              int n, double *kappa) {
-  const double p = gd_phase_wrap(phase);
-  if (s->type->mesh_eval != NULL) {
-    return s->type->mesh_eval(s->state, p, x, force, n, kappa);
-  }
+double gd_stiffness_mesh_eval_generic(const gd_stiffness *s, double p, double x, double *force,
+                                      int n, double *kappa) {
   if (force != NULL) {
     *force = gd_stiffness_load_force(s, p, x);
   }

@@ -63,8 +63,8 @@ double gd_stiffness_pair_stiffness(const gd_stiffness *s, double age);
  *  are not NULL: force[j] = the elastic force of pair j at its own deflection u[j] (m), N:
  *  P(age0 + j, u[j]) of a load-dependent model (gd_stiffness_pair_load_force), else
  *  κ u[j]; 0 for u[j] <= 0 or kappa[j] <= 0. Pure, thread-safe. */
-void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n, const double *u,
-                             double *kappa, double *force);
+static inline void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n,
+                                           const double *u, double *kappa, double *force);
 /* Load-share weights of the pairs in contact at wrapped phase w (pair j of age w + j, ages
  * below eps, at most max pairs): their stiffnesses κ_j from one lookup, 1 for a model that
  * does not resolve pairs (κ < 0); returns their count and writes Σ weight into *total. */
@@ -96,8 +96,8 @@ double gd_stiffness_load_force(const gd_stiffness *s, double phase, double x);
  *  is not NULL, *force = gd_stiffness_load_force(phase, x); if kappa is not NULL, kappa[j]
  *  for j < n as gd_stiffness_pairs_eval(frac(phase), n, NULL, kappa, NULL) (the friction's
  *  load-share weights). The same values as those calls, bit for bit. Pure, thread-safe. */
-double gd_stiffness_mesh_eval(const gd_stiffness *s, double phase, double x, double *force,
-                              int n, double *kappa);
+static inline double gd_stiffness_mesh_eval(const gd_stiffness *s, double phase, double x,
+                                            double *force, int n, double *kappa);
 
 /* ---- C1 piecewise-cubic Hermite tables (hermite.c) ---------------------------------- */
 
@@ -139,6 +139,32 @@ extern const gd_stiffness_type gd_stiffness_type_potential_energy;
 static inline double gd_phase_wrap(double p) {
   double w = p - floor(p);
   return w < 1.0 ? w : 0.0;
+}
+
+/* The two per-instant entry points of the right-hand sides, inline (the call through the
+ * method table is the only one left): models without the method take the generic paths
+ * of stiffness.c. */
+void gd_stiffness_pairs_eval_generic(const gd_stiffness *s, double age0, int n, const double *u,
+                                     double *kappa, double *force);
+double gd_stiffness_mesh_eval_generic(const gd_stiffness *s, double p, double x, double *force,
+                                      int n, double *kappa);
+
+static inline void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n,
+                                           const double *u, double *kappa, double *force) {
+  if (s->type->pairs_eval != NULL) {
+    s->type->pairs_eval(s->state, age0, n, u, kappa, force);
+    return;
+  }
+  gd_stiffness_pairs_eval_generic(s, age0, n, u, kappa, force);
+}
+
+static inline double gd_stiffness_mesh_eval(const gd_stiffness *s, double phase, double x,
+                                            double *force, int n, double *kappa) {
+  const double p = gd_phase_wrap(phase);
+  if (s->type->mesh_eval != NULL) {
+    return s->type->mesh_eval(s->state, p, x, force, n, kappa);
+  }
+  return gd_stiffness_mesh_eval_generic(s, p, x, force, n, kappa);
 }
 
 /** ISO 6336-1:2006 clause 9.3 (method B, spur/helical via virtual teeth): minimum value of
