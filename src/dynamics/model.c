@@ -7,7 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "stiffness/stiffness_impl.h" /* gd_stiffness_load_force */
+#include "dynamics/friction_impl.h"   /* gd_friction_eval_kappa */
+#include "stiffness/stiffness_impl.h" /* gd_stiffness_load_force, gd_stiffness_mesh_eval */
 
 enum { GD_EVENT_FLANK = 0, GD_EVENT_BACK = 1 };
 
@@ -245,14 +246,24 @@ static double model_force_load_dependent(const gd_model *m, const gd_kin *q) {
   }
 }
 
+/* Pairs whose stiffness weights the lumped rhs gets with the mesh stiffness for friction
+ * (ε_α < 4 for every model that resolves pairs, gd_mesh_create; more pairs: friction's own
+ * lookup). */
+#define GD_LUMPED_KAPPA_PAIRS 4
+
 /* Friction of the lumped mesh force f at the (windowed) phase pk: on the working pairs
- * while the working flank pushes (f > 0), on the back pairs while the back flank pushes
- * (f < 0), at the positions of the mirror line (docs/theory.md "Friction on the back
- * flank"); none in tension (damping pulling) or during contact loss. */
-static inline void model_friction(const gd_model *m, double pk, double f,
-                                  gd_friction_eval_result *fr) {
+ * while the working flank pushes (f > 0; with the pair weights kappa[0..n_kappa) of phase
+ * pk if the caller has them), on the back pairs while the back flank pushes (f < 0), at the
+ * positions of the mirror line (docs/theory.md "Friction on the back flank"); none in
+ * tension (damping pulling) or during contact loss. */
+static inline void model_friction(const gd_model *m, double pk, double f, const double *kappa,
+                                  int n_kappa, gd_friction_eval_result *fr) {
   if (m->contact == GD_CONTACT_FLANK && f > 0.0) {
-    gd_friction_eval(m->friction, pk, m->speed, f, fr);
+    if (n_kappa > 0) {
+      gd_friction_eval_kappa(m->friction, pk, m->speed, f, kappa, n_kappa, fr);
+    } else {
+      gd_friction_eval(m->friction, pk, m->speed, f, fr);
+    }
   } else if (m->contact == GD_CONTACT_BACK && f < 0.0) {
     gd_friction_eval(m->friction, m->back_mirror - pk, m->speed, -f, fr);
   }
@@ -266,18 +277,38 @@ model_rhs_impl(double t, const double *y, double *dydt, const gd_model *m, int p
   gd_kin q;
   model_kinematics(m, t, y, &q);
   double f = 0.0;
+  double kappa[GD_LUMPED_KAPPA_PAIRS];
+  int n_kappa = 0;
   if (m->contact != GD_CONTACT_LOSS) {
-    model_mesh_coeffs(m, &q);
-    f = (!plain && m->load_dependent)
-            ? model_force_load_dependent(m, &q)
-            : gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
+    if (!plain && !m->win_linear) {
+      /* k, the load-dependent force and friction's pair weights at one phase from one table
+       * lookup (gd_stiffness_mesh_eval: the values of the separate calls below) */
+      q.pk = model_window_phase(m, q.phase);
+      const int back = m->contact == GD_CONTACT_BACK;
+      double fe = 0.0;
+      n_kappa = m->friction != NULL ? GD_LUMPED_KAPPA_PAIRS : 0;
+      q.k = gd_stiffness_mesh_eval(m->stiffness, q.pk, back ? -(q.x + m->backlash) : q.x,
+                                   m->load_dependent ? &fe : NULL, n_kappa,
+                                   n_kappa > 0 ? kappa : NULL);
+      q.c = m->c_per_k * q.k + m->c_fixed;
+      if (m->load_dependent) {
+        f = (back ? -fe : fe) + q.c * q.xdot; /* model_force_load_dependent */
+      } else {
+        f = gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
+      }
+    } else {
+      model_mesh_coeffs(m, &q);
+      f = (!plain && m->load_dependent)
+              ? model_force_load_dependent(m, &q)
+              : gd_model_force_law(m->contact, q.k, q.c, q.x, q.xdot, m->backlash);
+    }
   }
   dydt[0] = y[2];
   dydt[1] = y[3];
   gd_friction_eval_result fr = {0.0, 0.0, 0.0, 0};
   const int friction = !plain && m->friction != NULL;
   if (friction) {
-    model_friction(m, q.pk, f, &fr);
+    model_friction(m, q.pk, f, kappa, n_kappa, &fr);
   }
   gd_model_accelerations(m, f, friction, fr.moment1, fr.moment2, dydt);
   return 0;
@@ -476,7 +507,7 @@ void gd_model_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->friction_power = 0.0;
   if (m->friction != NULL) {
     gd_friction_eval_result fr = {0.0, 0.0, 0.0, 0};
-    model_friction(m, q.pk, obs->force, &fr);
+    model_friction(m, q.pk, obs->force, NULL, 0, &fr);
     obs->friction_moment1 = fr.moment1;
     obs->friction_moment2 = fr.moment2;
     obs->friction_power = fr.power;

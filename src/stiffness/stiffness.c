@@ -113,12 +113,8 @@ double gd_stiffness_pair_relief(const gd_stiffness *s, double age) {
 
 int gd_stiffness_has_relief(const gd_stiffness *s) { return s->has_relief; }
 
-void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n, const double *u,
-                             double *kappa, double *force) {
-  if (s->type->pairs_eval != NULL) {
-    s->type->pairs_eval(s->state, age0, n, u, kappa, force);
-    return;
-  }
+void gd_stiffness_pairs_eval_generic(const gd_stiffness *s, double age0, int n, const double *u,
+                                     double *kappa, double *force) {
   for (int j = 0; j < n; ++j) {
     kappa[j] = gd_stiffness_pair_stiffness(s, age0 + (double)j);
     if (u != NULL && force != NULL) {
@@ -161,4 +157,15 @@ double gd_stiffness_load_force(const gd_stiffness *s, double phase, double x) {
     return s->type->eval(s->state, p) * x;
   }
   return s->type->load_force(s->state, p, x);
+}
+
+double gd_stiffness_mesh_eval_generic(const gd_stiffness *s, double p, double x, double *force,
+                                      int n, double *kappa) {
+  if (force != NULL) {
+    *force = gd_stiffness_load_force(s, p, x);
+  }
+  if (kappa != NULL) {
+    gd_stiffness_pairs_eval(s, p, n, NULL, kappa, NULL);
+  }
+  return s->type->eval(s->state, p);
 }
