@@ -86,14 +86,12 @@ gd_status gd_mesh_create(const gd_pair *pair, const gd_mesh_options *opt, gd_mes
     }
     m->c_body[i] = gd_tooth_body_compliance(m->form[i]);
   }
-  const gd_gear_geom *g2 = &g->gear[GD_GEAR];
-  m->t1t2 = g->center_distance * sin(g->operating_pressure_angle);
-  m->l_sap1 = m->t1t2 - sqrt(g2->tip_radius * g2->tip_radius - g2->base_radius * g2->base_radius);
+  m->t1t2 = g->line_length;
+  m->l_sap1 = g->sap_distance;
   m->pb = g->base_pitch;
   m->eps = g->contact_ratio;
   for (int i = 0; i < 2; ++i) {
-    const gd_gear_geom *gi = &g->gear[i];
-    m->l_tip[i] = sqrt(gi->tip_radius * gi->tip_radius - gi->base_radius * gi->base_radius);
+    m->l_tip[i] = g->tip_reach[i];
   }
   *out = m;
   return GD_OK;
