@@ -158,7 +158,7 @@ typedef struct {
 
 /* Slot bases nw, nb and the slots' errors at q->pk: from the segment (gd_pairs_set_window)
  * or, outside one, from the phase; plus the relief gaps. */
-static void slot_errors(const gd_model *m, gd_pkin *q) {
+static inline void slot_errors(const gd_model *m, gd_pkin *q) {
   const gd_pairs *pp = m->pairs;
   if (pp->seg) {
     q->nw = pp->nw;
@@ -303,8 +303,8 @@ static double pairs_force(const gd_model *m, const gd_pkin *q, gd_pair_loads *lo
  * of age ε − v − j would (docs/theory.md "Friction on the back flank"), i.e. it is pair
  * ⌊ε − v⌋ − j of the working configuration at phase frac(ε − v), and its friction is that
  * pair's at the same load, moments with the same signs. */
-static void pairs_friction(const gd_model *m, const gd_pkin *q, const gd_pair_loads *load,
-                           gd_friction_eval_result *fr) {
+static inline void pairs_friction(const gd_model *m, const gd_pkin *q, const gd_pair_loads *load,
+                                  gd_friction_eval_result *fr) {
   const gd_pairs *pp = m->pairs;
   fr->moment1 = 0.0;
   fr->moment2 = 0.0;
