@@ -165,16 +165,20 @@ def main():
     line("max relative K_v difference", "", ["%.3e" % w[0] for w in worst])
 
     ratio = t_sp / runs[0][3] if runs[0][3] > 0 else math.inf
-    print()
-    print("speed ratio SciPy / geardyn: %.3g x   (target >= 300 x: %s)"
-          % (ratio, "met" if ratio >= 300 else "NOT met"))
-    print("  (SciPy: the sweep loop; geardyn: the whole process, incl. start-up, input, CSV,")
-    print("   JSON and plots, timed with date +%s.%N around it; run.sh passes the median of")
-    print("   BENCH_GD_RUNS runs)")
     t_gd_run = runs[0][4]
+    print()
+    # The target (>= 300 x on the same sweep) is judged on the same work: SciPy's
+    # sweep loop against geardyn's (run_time_s); run.sh adds whole process against whole
+    # process with the same output files. The whole geardyn process with its plots does more
+    # than the SciPy script (start-up, input, 2 PNG + 2 SVG) and is shown for what it is.
     if t_gd_run:
-        print("compute-only ratio (SciPy sweep loop / geardyn sweep loop, run_time_s %.3f s): "
-              "%.3g x" % (t_gd_run, t_sp / t_gd_run))
+        same = t_sp / t_gd_run
+        print("speed ratio, the same work (SciPy sweep loop / geardyn sweep loop, run_time_s "
+              "%.3f s): %.3g x   (target >= 300 x: %s)"
+              % (t_gd_run, same, "met" if same >= 300 else "NOT met"))
+    print("speed ratio SciPy sweep loop / geardyn whole process with plots: %.3g x" % ratio)
+    print("  (geardyn: start-up, input, the sweep, CSV, JSON and 2 PNG + 2 SVG plots, timed")
+    print("   with date +%s.%N around it; run.sh passes the median of BENCH_GD_RUNS runs)")
     if alt:
         label, _, _, t_alt, t_alt_run = runs[1]
         print("speed ratio SciPy / %s%s: %.3g x wall%s   (%s: %.3g x%s)"

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # geardyn benchmark against SciPy (see bench/README.md). Usage: bash bench/run.sh BUILD_DIR
 #  (a) the same reduced sweep in geardyn and in bench/scipy_model.py (solve_ivp RK45), same
-#      tolerance: K_v point by point (must agree within 1 %), speed ratio, steps per mesh
-#      cycle, ns per right-hand-side evaluation; geardyn also with --set solver.pi_beta=0
+#      tolerance: K_v point by point (must agree within 1 %), steps per mesh cycle, ns per
+#      right-hand-side evaluation, and the speed ratio three ways: sweep loop against sweep
+#      loop, whole process against whole process with the same files (geardyn --no-plots),
+#      and geardyn's whole process with its plots; also with SciPy's I controller
+#      (solver.pi_beta=0); geardyn also with --set solver.pi_beta=0
 #      (SciPy's I step-size controller): its steps, K_v and the like-for-like ratio;
 #  (b) wall time of `geardyn demo` (the full study) against the 10 s target;
 #  (c) peak RSS of geardyn for two cycle counts (memory must not grow with cycles);
@@ -121,7 +124,7 @@ if [ "$KV_STATUS" -ge 2 ]; then exit 2; fi
 # start-up, input and output files on geardyn's), from this one run.
 awk -v sp="$T_SP_PROC" -v np="$T_GD_NP" -v pl="$T_GD" 'BEGIN {
   printf "whole process: SciPy (python3, imports, sweep, CSV + JSON) %.3f s\n", sp
-  printf "  / geardyn --no-plots (the same files: sweep.csv, summary.json) %.3f s = %.0f x\n", np, sp / np
+  printf "  / geardyn --no-plots (the same files: sweep.csv, summary.json) %.3f s = %.0f x   (target >= 300 x: %s)\n", np, sp / np, (sp / np >= 300) ? "met" : "NOT met"
   printf "  / geardyn with its plots (+ 2 PNG + 2 SVG)                    %.3f s = %.0f x\n", pl, sp / pl }'
 echo
 fi
