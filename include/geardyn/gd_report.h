@@ -54,6 +54,23 @@ gd_status gd_write_stiffness_tooth_csv(const char *path, const gd_stiffness *s, 
 gd_status gd_write_root_stress_csv(const char *path, const gd_track_point *pts, size_t n,
                                    gd_error *err);
 
+/** One point of a tooth pair's engagement in the dynamic response (a row of root_stress.csv
+ *  of `geardyn simulate`). */
+typedef struct {
+  long engagement; /**< engagement index: integer mesh cycles from the first integer mesh
+                        phase of the record to the pair's entry */
+  double roll;     /**< roll position: age of the pair, mesh cycles, [0, ε_α) */
+  double sigma[2]; /**< root stress of the pair's pinion [GD_PINION] and gear [GD_GEAR]
+                        tooth, Pa */
+} gd_root_engagement_row;
+
+/** root_stress.csv of `geardyn simulate`: engagement_index,roll_position,
+ *  pinion_root_stress_MPa,gear_root_stress_MPa — the n rows in the order given (the caller
+ *  selects and sorts them). Written atomically: on a failed write GD_EIO "PATH: write
+ *  failed" and no file. */
+gd_status gd_write_root_engagements_csv(const char *path, const gd_root_engagement_row *rows,
+                                        size_t n, gd_error *err);
+
 /** ste_revolution.csv: the load sharing over n_cycles mesh cycles from cycle 0 with
  *  per_cycle samples each (gd_mesh_solve_cycles): mesh_position,pinion_angle_deg,
  *  pinion_tooth,gear_tooth (1-based, the newest pair's),pairs_in_contact,loaded_ste_um,

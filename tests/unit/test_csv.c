@@ -1,7 +1,8 @@
 /* CSV writers: sweep.csv (exact header, row order up ↑ then down ↓, units, values that
  * round-trip to 1e-9 relative — DESIGN.md asks for ≥ 9 significant digits), time.csv
  * (header, units, contact names, wrapped phase), stiffness.csv (against the real stiffness
- * module; skipped while it is not merged), and that failures leave no file behind.
+ * module; skipped while it is not merged), root_stress.csv of simulate (header, rows, MPa),
+ * and that failures leave no file behind.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -296,6 +297,63 @@ static void test_time_csv_write_failure(void **state) {
   assert_int_not_equal(system(cmd), 0); /* no temporary left */
 }
 
+/* root_stress.csv of geardyn simulate: exact header, rows in the order given, stresses in MPa
+ * with 10 significant digits; a failed write gives "write failed" and leaves no file. */
+static void test_root_engagements_csv(void **state) {
+  (void)state;
+  static const gd_root_engagement_row rows[] = {
+      {0, 0.0, {123.456789123e6, 0.0}},
+      {0, 0.00390625, {124.5e6, 98.7654321e6}},
+      {3, 1.5, {0.0, 119.876543219e6}},
+  };
+  char path[700];
+  snprintf(path, sizeof path, "%s/root_engagements.csv", gd_test_root());
+  gd_error err;
+  gd_error_clear(&err);
+  assert_int_equal(gd_write_root_engagements_csv(path, rows, 3, &err), GD_OK);
+  char *text = gd_test_slurp(path);
+  assert_non_null(text);
+  assert_string_equal(text,
+                      "engagement_index,roll_position,pinion_root_stress_MPa,"
+                      "gear_root_stress_MPa\n"
+                      "0,0,123.4567891,0\n"
+                      "0,0.00390625,124.5,98.7654321\n"
+                      "3,1.5,0,119.8765432\n");
+  free(text);
+  assert_int_equal(gd_write_root_engagements_csv(path, NULL, 1, &err), GD_EINVAL);
+
+  struct rlimit old;
+  assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
+  void (*old_handler)(int) = signal(SIGXFSZ, SIG_IGN); /* EFBIG instead of the signal */
+  struct rlimit small = old;
+  small.rlim_cur = 4096; /* bytes: the header and about a hundred rows */
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
+  enum { N_BIG = 2000 };
+  gd_root_engagement_row *big = calloc(N_BIG, sizeof *big);
+  gd_status st = GD_ENOMEM;
+  char full[700];
+  snprintf(full, sizeof full, "%s/root_full.csv", gd_test_root());
+  if (big != NULL) {
+    for (size_t i = 0; i < N_BIG; ++i) {
+      big[i].engagement = (long)i;
+      big[i].roll = 0.123456789123;
+      big[i].sigma[0] = big[i].sigma[1] = 123.456789123e6;
+    }
+    st = gd_write_root_engagements_csv(full, big, N_BIG, &err);
+  }
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &old), 0);
+  signal(SIGXFSZ, old_handler);
+  free(big);
+  assert_int_equal(st, GD_EIO);
+  assert_non_null(strstr(err.message, "root_full.csv"));
+  assert_non_null(strstr(err.message, "write failed"));
+  struct stat sb;
+  assert_int_not_equal(stat(full, &sb), 0);
+  char cmd[800];
+  snprintf(cmd, sizeof cmd, "ls '%s' | grep -q '\\.tmp$'", gd_test_root());
+  assert_int_not_equal(system(cmd), 0); /* no temporary left */
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_sweep_csv),
@@ -303,6 +361,7 @@ int main(void) {
       cmocka_unit_test(test_time_csv),
       cmocka_unit_test(test_time_csv_write_failure),
       cmocka_unit_test(test_stiffness_csv),
+      cmocka_unit_test(test_root_engagements_csv),
   };
   return cmocka_run_group_tests(tests, gd_test_root_setup, gd_test_root_teardown);
 }

@@ -4,7 +4,8 @@
  * time.csv (every uniform sample, gd_timecsv, with the root stress of the tracked pinion and
  * gear tooth), spectrum.csv and spectrum.png (DTE amplitude over mesh orders), force.png and
  * dte.png (the first CLI_SIM_PLOT_CYCLES recorded cycles), root_stress.csv and
- * root_stress.png (root stress of each tooth pair over its engagement, docs/output.md),
+ * root_stress.png (root stress of each tooth pair over its engagement, docs/output.md;
+ * the complete engagements are chosen here, gd_write_root_engagements_csv writes them),
  * point.json; the same point results as JSON on stdout.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
@@ -30,14 +31,6 @@
  *  integer phase where it entered. */
 #define CLI_SIM_ENTRY_TOL 1e-6
 
-/** One point of a tooth pair's engagement (root_stress.csv). */
-typedef struct {
-  long engagement; /**< integer mesh cycles from the first recorded integer phase to the
-                        pair's entry */
-  double roll;     /**< age of the pair, mesh cycles, [0, ε_α) */
-  double sigma[2]; /**< Pa */
-} sim_root_row;
-
 /** Sample callback wrapper: keeps the first few recorded cycles for the plots, the root
  *  stress of every pair in contact, and forwards every sample to the time.csv writer. */
 typedef struct {
@@ -48,7 +41,7 @@ typedef struct {
   const gd_root_track *root;
   double entry0; /**< first integer mesh phase of the record */
   int have_entry;
-  sim_root_row *rows;
+  gd_root_engagement_row *rows;
   size_t n_rows, cap_rows;
   int oom;
 } sim_samples;
@@ -60,7 +53,7 @@ static int keep_root_rows(sim_samples *s, const gd_model_obs *obs) {
   for (int j = 0; j < n; ++j) {
     if (s->n_rows == s->cap_rows) {
       const size_t cap = s->cap_rows > 0 ? 2u * s->cap_rows : 1024u;
-      sim_root_row *r = realloc(s->rows, cap * sizeof *r);
+      gd_root_engagement_row *r = realloc(s->rows, cap * sizeof *r);
       if (r == NULL) {
         s->oom = 1;
         return 1;
@@ -68,12 +61,12 @@ static int keep_root_rows(sim_samples *s, const gd_model_obs *obs) {
       s->rows = r;
       s->cap_rows = cap;
     }
-    sim_root_row *r = &s->rows[s->n_rows++];
+    gd_root_engagement_row *r = &s->rows[s->n_rows++];
     /* the pair entered at phase p − age, an integer up to roundoff */
     r->engagement = (long)floor(obs->mesh_phase - pl[j].age - s->entry0 + 0.5);
     r->roll = pl[j].age;
-    r->sigma[0] = pl[j].sigma[GD_PINION];
-    r->sigma[1] = pl[j].sigma[GD_GEAR];
+    r->sigma[GD_PINION] = pl[j].sigma[GD_PINION];
+    r->sigma[GD_GEAR] = pl[j].sigma[GD_GEAR];
   }
   return 0;
 }
@@ -168,7 +161,7 @@ static gd_point_report point_report(const gd_point *pt, const gd_steady_params *
 }
 
 static int row_cmp(const void *a, const void *b) {
-  const sim_root_row *x = a, *y = b;
+  const gd_root_engagement_row *x = a, *y = b;
   if (x->engagement != y->engagement) {
     return x->engagement < y->engagement ? -1 : 1;
   }
@@ -195,26 +188,6 @@ static long root_rows_complete(sim_samples *s, double eps, unsigned record_cycle
   }
   s->n_rows = m;
   return n_eng;
-}
-
-/** root_stress.csv: engagement_index,roll_position,pinion_root_stress_MPa,
- *  gear_root_stress_MPa. */
-static gd_status write_root_csv(const char *path, const sim_samples *s, gd_error *err) {
-  FILE *f = fopen(path, "w");
-  if (f == NULL) {
-    return gd_error_set(err, GD_EIO, "root_stress.csv: cannot open for writing");
-  }
-  fputs("engagement_index,roll_position,pinion_root_stress_MPa,gear_root_stress_MPa\n", f);
-  for (size_t i = 0; i < s->n_rows; ++i) {
-    const sim_root_row *r = &s->rows[i];
-    fprintf(f, "%ld,%.10g,%.10g,%.10g\n", r->engagement, r->roll, r->sigma[0] * CLI_PA_TO_MPA,
-            r->sigma[1] * CLI_PA_TO_MPA);
-  }
-  const int bad = ferror(f);
-  if (fclose(f) != 0 || bad) {
-    return gd_error_set(err, GD_EIO, "root_stress.csv: write failed");
-  }
-  return GD_OK;
 }
 
 /** root_stress.png: the first CLI_SIM_ROOT_PLOT_ENGAGEMENTS complete engagements overlaid,
@@ -415,7 +388,7 @@ static gd_status run(cli_case *c, const cli_args *a, sim_buffers *b, gd_outdir *
   root_rows_complete(&b->samples, gd_root_track_contact_ratio(b->root), sp->record_cycles);
   st = cli_outdir_path(od, "root_stress.csv", path, sizeof path, err);
   if (st == GD_OK) {
-    st = write_root_csv(path, &b->samples, err);
+    st = gd_write_root_engagements_csv(path, b->samples.rows, b->samples.n_rows, err);
   }
   if (st == GD_OK && cli_plots_enabled(a)) {
     st = plot_root(c, &b->samples, a->speed_rpm, od, err);
