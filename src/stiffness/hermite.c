@@ -25,25 +25,61 @@
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "stiffness/stiffness_impl.h"
 
-/* x and y of node i of the n + 1 nodes (node n is the end point of segment n − 1). */
-static double node_x(size_t n, const double *x, double x_end, size_t i) {
-  return i < n ? x[i] : x_end;
+/* The nodes of gd_hermite_build: n + 1 of them, node n being the end point (x_end, y_end)
+ * of segment n − 1; values y[i·stride]. */
+typedef struct {
+  size_t n;
+  const double *x, *y;
+  double x_end, y_end;
+  size_t stride;
+} hermite_nodes;
+
+static double node_x(const hermite_nodes *nd, size_t i) {
+  return i < nd->n ? nd->x[i] : nd->x_end;
 }
-static double node_y(size_t n, const double *y, size_t stride, double y_end, size_t i) {
-  return i < n ? y[i * stride] : y_end;
+static double node_y(const hermite_nodes *nd, size_t i) {
+  return i < nd->n ? nd->y[i * nd->stride] : nd->y_end;
+}
+
+/* The one tangent rule of both gd_hermite_build and gd_bessel_tangents: the tangent at node k
+ * of the run of nodes a…b (a < b). A run of one segment: its secant. Otherwise the
+ * derivative at k of the parabola through three consecutive nodes of the run, centred at k
+ * (Bessel) or, at the run's ends, at its neighbour inside (one-sided three-point). In the
+ * widths h_l, h_r and divided differences d_l, d_r of the two intervals of the parabola:
+ *   left end   d_l − h_l (d_r − d_l)/(h_l + h_r)
+ *   centre     (h_r d_l + h_l d_r)/(h_l + h_r)
+ *   right end  d_r + h_r (d_r − d_l)/(h_l + h_r)
+ * (the operation order of the two former copies of the rule, so the tables are unchanged to
+ * the bit). */
+static double run_tangent(const hermite_nodes *nd, size_t a, size_t b, size_t k) {
+  if (b - a == 1) {
+    return (node_y(nd, b) - node_y(nd, a)) / (node_x(nd, b) - node_x(nd, a));
+  }
+  const size_t c = k <= a ? a + 1 : (k >= b ? b - 1 : k); /* centre of the parabola */
+  const double xc = node_x(nd, c), yc = node_y(nd, c);
+  const double hl = xc - node_x(nd, c - 1), hr = node_x(nd, c + 1) - xc;
+  const double dl = (yc - node_y(nd, c - 1)) / hl, dr = (node_y(nd, c + 1) - yc) / hr;
+  if (k < c) {
+    return dl - hl * (dr - dl) / (hl + hr);
+  }
+  if (k > c) {
+    return dr + hr * (dr - dl) / (hl + hr);
+  }
+  return (hr * dl + hl * dr) / (hl + hr);
 }
 
 void gd_hermite_build(size_t n, const double *x, double x_end, const double *y, size_t y_stride,
                       double y_end, const unsigned char *linear, double *c, size_t c_stride) {
+  const hermite_nodes nd = {n, x, y, x_end, y_end, y_stride};
   /* Runs: maximal sequences of segments that are not marked linear; node indices a…b. */
   size_t s = 0;
   while (s < n) {
     if (linear != NULL && linear[s]) {
-      const double h = node_x(n, x, x_end, s + 1) - x[s];
+      const double h = node_x(&nd, s + 1) - x[s];
       const double y0 = y[s * y_stride];
       double *cs = c + s * c_stride;
       cs[0] = y0;
-      cs[1] = (node_y(n, y, y_stride, y_end, s + 1) - y0) / h;
+      cs[1] = (node_y(&nd, s + 1) - y0) / h;
       cs[2] = 0.0;
       cs[3] = 0.0;
       ++s;
@@ -54,65 +90,29 @@ void gd_hermite_build(size_t n, const double *x, double x_end, const double *y, 
     while (b < n && !(linear != NULL && linear[b])) {
       ++b;
     }
-    /* tangents at the run's nodes a…b, then the segments a…b−1 */
-    double m_prev = 0.0;
+    /* the segments a…b−1; the tangent at a segment's end is the next one's at its start */
+    double m0 = run_tangent(&nd, a, b, a);
     for (size_t i = a; i < b; ++i) {
-      const double x0 = node_x(n, x, x_end, i), x1 = node_x(n, x, x_end, i + 1);
-      const double y0 = node_y(n, y, y_stride, y_end, i);
-      const double y1 = node_y(n, y, y_stride, y_end, i + 1);
+      const double x0 = node_x(&nd, i), x1 = node_x(&nd, i + 1);
+      const double y0 = node_y(&nd, i), y1 = node_y(&nd, i + 1);
       const double h = x1 - x0, d = (y1 - y0) / h;
-      double m0, m1;
-      if (b - a == 1) { /* a run of one segment: the straight line */
-        m0 = d;
-        m1 = d;
-      } else {
-        if (i == a) { /* one-sided: the parabola through nodes a, a+1, a+2 at a */
-          const double h1 = node_x(n, x, x_end, i + 2) - x1;
-          const double d1 = (node_y(n, y, y_stride, y_end, i + 2) - y1) / h1;
-          m0 = d - h * (d1 - d) / (h + h1);
-        } else {
-          m0 = m_prev;
-        }
-        if (i + 1 == b) { /* one-sided at b: the parabola through b−2, b−1, b */
-          const double hm = x0 - node_x(n, x, x_end, i - 1);
-          const double dm = (y0 - node_y(n, y, y_stride, y_end, i - 1)) / hm;
-          m1 = d + h * (d - dm) / (hm + h);
-        } else { /* Bessel: the parabola through i, i+1, i+2 at i+1 */
-          const double h1 = node_x(n, x, x_end, i + 2) - x1;
-          const double d1 = (node_y(n, y, y_stride, y_end, i + 2) - y1) / h1;
-          m1 = (h1 * d + h * d1) / (h + h1);
-        }
-      }
+      const double m1 = run_tangent(&nd, a, b, i + 1);
       double *cs = c + i * c_stride;
       cs[0] = y0;
       cs[1] = m0;
       cs[2] = (3.0 * d - 2.0 * m0 - m1) / h;
       cs[3] = (m0 + m1 - 2.0 * d) / (h * h);
-      m_prev = m1;
+      m0 = m1;
     }
     s = b;
   }
 }
 
 void gd_bessel_tangents(size_t n, const double *x, const double *y, double *m) {
-  if (n == 2) {
-    m[0] = m[1] = (y[1] - y[0]) / (x[1] - x[0]);
-    return;
-  }
-  for (size_t i = 0; i < n; ++i) {
-    if (i == 0) { /* the parabola through nodes 0, 1, 2 at 0 */
-      const double h = x[1] - x[0], h1 = x[2] - x[1];
-      const double d = (y[1] - y[0]) / h, d1 = (y[2] - y[1]) / h1;
-      m[i] = d - h * (d1 - d) / (h + h1);
-    } else if (i + 1 == n) { /* through n−3, n−2, n−1 at n−1 */
-      const double hm = x[i - 1] - x[i - 2], h = x[i] - x[i - 1];
-      const double dm = (y[i - 1] - y[i - 2]) / hm, d = (y[i] - y[i - 1]) / h;
-      m[i] = d + h * (d - dm) / (hm + h);
-    } else { /* Bessel: through i−1, i, i+1 at i */
-      const double h = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
-      const double d = (y[i] - y[i - 1]) / h, d1 = (y[i + 1] - y[i]) / h1;
-      m[i] = (h1 * d + h * d1) / (h + h1);
-    }
+  /* one run over all n nodes: nodes 0…n−2 start segments, node n − 1 is the end node */
+  const hermite_nodes nd = {n - 1, x, y, x[n - 1], y[n - 1], 1};
+  for (size_t k = 0; k < n; ++k) {
+    m[k] = run_tangent(&nd, 0, n - 1, k);
   }
 }
 

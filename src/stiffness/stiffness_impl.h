@@ -126,8 +126,9 @@ static inline double gd_stiffness_mesh_eval(const gd_stiffness *s, double phase,
 void gd_hermite_build(size_t n, const double *x, double x_end, const double *y, size_t y_stride,
                       double y_end, const unsigned char *linear, double *c, size_t c_stride);
 /** Tangents m[i] at the n >= 2 nodes x[0] < … < x[n−1] (values y) of one run by the rule of
- *  gd_hermite_build (Bessel inside, one-sided three-point at the ends; n = 2: the secant).
- *  Linear in y. */
+ *  gd_hermite_build (Bessel inside, one-sided three-point at the ends; n = 2: the secant;
+ *  one implementation for both, so the same nodes give bit-identical tangents). Linear in
+ *  y. */
 void gd_bessel_tangents(size_t n, const double *x, const double *y, double *m);
 /** ∫_0^h of one cubic segment. */
 double gd_cubic_integral(const double *c, double h);
