@@ -256,16 +256,43 @@ static void test_stiffness_csv(void **state) {
   gd_pair_destroy(&pair);
 }
 
+/* File size limit for a write that fails half-way (EFBIG instead of SIGXFSZ). */
+typedef struct {
+  struct rlimit old;
+  void (*old_handler)(int);
+} fsize_limit;
+
+static void fsize_limit_set(fsize_limit *l, rlim_t bytes) {
+  assert_int_equal(getrlimit(RLIMIT_FSIZE, &l->old), 0);
+  l->old_handler = signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = l->old;
+  small.rlim_cur = bytes;
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
+}
+
+static void fsize_limit_restore(const fsize_limit *l) {
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &l->old), 0);
+  signal(SIGXFSZ, l->old_handler);
+}
+
+/* After a failed write: GD_EIO naming the file, neither the file nor a temporary left. */
+static void assert_failed_write(gd_status st, const gd_error *err, const char *path,
+                                const char *name) {
+  assert_int_equal(st, GD_EIO);
+  assert_non_null(strstr(err->message, name));
+  struct stat sb;
+  assert_int_not_equal(stat(path, &sb), 0);
+  char cmd[800];
+  snprintf(cmd, sizeof cmd, "ls '%s' | grep -q '\\.tmp$'", gd_test_root());
+  assert_int_not_equal(system(cmd), 0); /* no temporary left */
+}
+
 /* A write that fails half-way (file size limit, EFBIG) must give GD_EIO and leave neither
  * the final file nor its temporary behind. */
 static void test_time_csv_write_failure(void **state) {
   (void)state;
-  struct rlimit old;
-  assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
-  void (*old_handler)(int) = signal(SIGXFSZ, SIG_IGN); /* EFBIG instead of the signal */
-  struct rlimit small = old;
-  small.rlim_cur = 4096; /* bytes: the header and a few dozen rows */
-  assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
+  fsize_limit lim;
+  fsize_limit_set(&lim, 4096); /* bytes: the header and a few dozen rows */
 
   char path[700];
   snprintf(path, sizeof path, "%s/full.csv", gd_test_root());
@@ -284,17 +311,9 @@ static void test_time_csv_write_failure(void **state) {
     }
     st = gd_timecsv_close(&w, &err);
   }
-  assert_int_equal(setrlimit(RLIMIT_FSIZE, &old), 0);
-  signal(SIGXFSZ, old_handler);
-
+  fsize_limit_restore(&lim);
   assert_true(failed_rows > 0);
-  assert_int_equal(st, GD_EIO);
-  assert_non_null(strstr(err.message, "full.csv"));
-  struct stat sb;
-  assert_int_not_equal(stat(path, &sb), 0);
-  char cmd[800];
-  snprintf(cmd, sizeof cmd, "ls '%s' | grep -q '\\.tmp$'", gd_test_root());
-  assert_int_not_equal(system(cmd), 0); /* no temporary left */
+  assert_failed_write(st, &err, path, "full.csv");
 }
 
 /* root_stress.csv of geardyn simulate: exact header, rows in the order given, stresses in MPa
@@ -322,12 +341,8 @@ static void test_root_engagements_csv(void **state) {
   free(text);
   assert_int_equal(gd_write_root_engagements_csv(path, NULL, 1, &err), GD_EINVAL);
 
-  struct rlimit old;
-  assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
-  void (*old_handler)(int) = signal(SIGXFSZ, SIG_IGN); /* EFBIG instead of the signal */
-  struct rlimit small = old;
-  small.rlim_cur = 4096; /* bytes: the header and about a hundred rows */
-  assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
+  fsize_limit lim;
+  fsize_limit_set(&lim, 4096); /* bytes: the header and about a hundred rows */
   enum { N_BIG = 2000 };
   gd_root_engagement_row *big = calloc(N_BIG, sizeof *big);
   gd_status st = GD_ENOMEM;
@@ -341,17 +356,10 @@ static void test_root_engagements_csv(void **state) {
     }
     st = gd_write_root_engagements_csv(full, big, N_BIG, &err);
   }
-  assert_int_equal(setrlimit(RLIMIT_FSIZE, &old), 0);
-  signal(SIGXFSZ, old_handler);
+  fsize_limit_restore(&lim);
   free(big);
-  assert_int_equal(st, GD_EIO);
-  assert_non_null(strstr(err.message, "root_full.csv"));
+  assert_failed_write(st, &err, full, "root_full.csv");
   assert_non_null(strstr(err.message, "write failed"));
-  struct stat sb;
-  assert_int_not_equal(stat(full, &sb), 0);
-  char cmd[800];
-  snprintf(cmd, sizeof cmd, "ls '%s' | grep -q '\\.tmp$'", gd_test_root());
-  assert_int_not_equal(system(cmd), 0); /* no temporary left */
 }
 
 int main(void) {
