@@ -10,6 +10,9 @@
  * - κ = 0 outside [0, ε_α);
  * - the per-pair dynamic model (contact.model per_pair) uses these κ_j: at the static state
  *   its working pairs carry F_j = κ_j x, and their stiffnesses add up to k(p) (1e-9).
+ * - with tip relief, at the static deflection the per-pair model's pairs carry the load
+ *   sharing's loads (gd_mesh_solve with the same reliefs), on the working flank and, at the
+ *   mirrored phase, on the back flank (1e-9).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -185,11 +188,92 @@ static void test_relief_static_load(void **state) {
   gd_pair_destroy(&pair);
 }
 
+/* The same on the back flank: a back pair of back age b sits where the working pair of age
+ * ε − b would and opens by that pair's gap (both flanks relieved alike), so held at the
+ * static back deflection d = F / k(p') of the mirrored working phase p' = frac(ε − δ − p)
+ * (x = −j_n − d) the back pairs carry the load sharing's loads of phase p' (the pair of
+ * back age b being its pair ε − b − p') and add up to −F. Independent of the slot mapping:
+ * each back pair is matched by its own observed age. Fails if the back gap is left out,
+ * has the wrong sign or is taken at b instead of ε − b (the reliefs differ: with equal
+ * reliefs on both gears g(a) = g(ε − a)). */
+#define GEAR_RELIEF_UM 4.0
+
+static void test_relief_static_load_back(void **state) {
+  (void)state;
+  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
+  gd_error err = {0};
+  gd_mesh_mods mods = {0};
+  mods.gear[GD_PINION].tip_relief = RELIEF_UM * 1e-6;
+  mods.gear[GD_GEAR].tip_relief = GEAR_RELIEF_UM * 1e-6; /* unequal: g(a) != g(ε − a) */
+  gd_stiffness_params sp = {.model = "potential_energy", .torque = 500.0, .mods = &mods};
+  gd_stiffness *s = NULL;
+  assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_OK);
+  gd_model_params mp = {.torque = 500.0, .contact_model = GD_CONTACT_MODEL_PER_PAIR};
+  gd_model *m = NULL;
+  assert_int_equal(gd_model_create(pair, s, &mp, &m, &err), GD_OK);
+  gd_mesh *mesh = NULL;
+  assert_int_equal(gd_mesh_create(pair, NULL, &mesh, &err), GD_OK);
+  assert_int_equal(gd_mesh_set_mods(mesh, &mods, &err), GD_OK);
+  const gd_pair_geom *g = gd_pair_get_geom(pair);
+  const double rb1 = g->gear[GD_PINION].base_radius;
+  const double jn = gd_pair_get_params(pair)->backlash;
+  const double eps = g->contact_ratio;
+  const double delta = gd_model_back_offset(m);
+  const double force = 500.0 / rb1;
+  const double f_eps = eps - floor(eps);
+  int checked = 0, doubles = 0;
+  for (int i = 0; i < PE_TABLE_PHASES; ++i) {
+    const double pm = (double)i / PE_TABLE_PHASES; /* the mirrored phase p', a node */
+    if (fabs(pm - f_eps) < 1e-6 || pm < 1e-6) {
+      continue; /* the jumps of k */
+    }
+    double p = eps - delta - pm;
+    p -= floor(p);
+    if (p < 1e-6 || p > 1.0 - 1e-6) {
+      continue;
+    }
+    assert_int_equal(gd_model_set_operating_point(m, 100.0, p), GD_OK);
+    const double d = force / gd_stiffness_eval(s, pm);
+    double y[GD_MODEL_DIM] = {(-jn - d) / rb1, 0.0, 0.0, 0.0};
+    gd_model_sync_contact(m, 0.0, y);
+    gd_model_obs o;
+    gd_model_observe(m, 0.0, y, &o);
+    assert_true(fabs(o.force + force) <= 1e-9 * force);
+    gd_mesh_state ms;
+    assert_int_equal(gd_mesh_solve_at(mesh, 0, pm, force, &ms, &err), GD_OK);
+    gd_pair_obs po[16];
+    const size_t n = gd_model_observe_pairs(m, 0.0, y, po, 16);
+    int loaded = 0;
+    for (size_t j = 0; j < n; ++j) {
+      if (!po[j].back || !(po[j].force < 0.0)) {
+        continue;
+      }
+      const double k_pair = eps - po[j].age - pm; /* its pair number at phase p' */
+      const long kk = lround(k_pair);
+      assert_true(fabs(k_pair - (double)kk) < 1e-9 && kk >= 0 && kk < ms.n_pairs);
+      if (!(fabs(-po[j].force - ms.load[kk]) <= 1e-9 * force)) {
+        fail_msg("phase %g: back pair of age %g carries %.9g N, the load sharing %.9g N", p,
+                 po[j].age, -po[j].force, ms.load[kk]);
+      }
+      ++loaded;
+    }
+    doubles += loaded == 2;
+    ++checked;
+  }
+  assert_true(checked > 200);
+  assert_true(doubles > 10);
+  gd_mesh_destroy(&mesh);
+  gd_model_destroy(&m);
+  gd_stiffness_destroy(&s);
+  gd_pair_destroy(&pair);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_sum_and_shares),
       cmocka_unit_test(test_per_pair_model),
       cmocka_unit_test(test_relief_static_load),
+      cmocka_unit_test(test_relief_static_load_back),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
