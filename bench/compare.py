@@ -145,21 +145,23 @@ def main():
     steps = lambda r: find_key(r[2], "steps")
     rhs = lambda r: find_key(r[2], "rhs_evals")
     line("", sp_label, [r[0] for r in runs])
-    line("wall time, s", "%.3f" % t_sp, ["%.3f" % r[3] for r in runs])
+    # (the first row mixes on purpose: SciPy's wall_time_s is its sweep loop, geardyn's the
+    # whole process; the rows after it and the ratios below say which is which)
+    line("time, s (SciPy loop, gd process)", "%.3f" % t_sp, ["%.3f" % r[3] for r in runs])
     if all(r[4] for r in runs):
         line("compute time, s (sweep loop)", "%.3f" % t_sp, ["%.3f" % r[4] for r in runs])
     line("accepted steps", "%d" % sj["steps"], per_run("%d", steps))
     line("steps per mesh cycle", "%.1f" % sj["steps_per_mesh_cycle"],
          per_run("%.1f", lambda r: steps(r) / cycles if steps(r) else None))
     line("rhs evaluations", "%d" % sj["rhs_evals"], per_run("%d", rhs))
-    line("ns per rhs eval (wall / evals)", "%.0f" % sj["ns_per_rhs_eval_total"],
+    line("ns per rhs eval (time / evals)", "%.0f" % sj["ns_per_rhs_eval_total"],
          per_run("%.0f", lambda r: r[3] / rhs(r) * 1e9 if rhs(r) else None))
     if all(rhs(r) and r[4] for r in runs):
         line("ns per rhs eval (compute / evals)", "%.0f" % sj["ns_per_rhs_eval_total"],
              ["%.0f" % (r[4] / rhs(r) * 1e9) for r in runs])
     if not all(rhs(r) for r in runs) and all(steps(r) for r in runs):
         # dopri5 with FSAL: 6 evaluations per accepted step (plus rejected ones)
-        line("ns per step (wall / steps)", "%.0f" % (t_sp / sj["steps"] * 1e9),
+        line("ns per step (time / steps)", "%.0f" % (t_sp / sj["steps"] * 1e9),
              ["%.0f" % (r[3] / steps(r) * 1e9) for r in runs])
     line("ns per bare python rhs call", "%.0f" % sj["ns_per_bare_rhs_call"], ["" for _ in runs])
     line("max relative K_v difference", "", ["%.3e" % w[0] for w in worst])
@@ -181,7 +183,7 @@ def main():
     print("   with date +%s.%N around it; run.sh passes the median of BENCH_GD_RUNS runs)")
     if alt:
         label, _, _, t_alt, t_alt_run = runs[1]
-        print("speed ratio SciPy / %s%s: %.3g x wall%s   (%s: %.3g x%s)"
+        print("speed ratio SciPy sweep loop / %s%s: %.3g x whole process%s   (%s: %.3g x%s)"
               % (label, " (%s)" % a.alt_note if a.alt_note else "",
                  t_sp / t_alt if t_alt > 0 else math.inf,
                  ", %.3g x compute-only" % (t_sp / t_alt_run) if t_alt_run else "",

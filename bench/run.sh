@@ -104,6 +104,16 @@ echo "geardyn --set solver.pi_beta=0, $GD_RUNS runs: wall ${WALLS[*]} s (median 
 gd_runs "$TMP/gd_np" --no-plots
 T_GD_NP=$T_MED
 echo "geardyn --no-plots, $GD_RUNS runs: wall ${WALLS[*]} s (median $T_GD_NP)"
+# The two whole-process figures compare like with like only if the runs did the same sweep
+# and the default run really drew its plots (without PLplot's cairo devices they are
+# skipped, and --quiet hides the warning).
+if ! cmp -s "$TMP/gd/sweep.csv" "$TMP/gd_np/sweep.csv"; then
+  echo "bench: geardyn --no-plots gave another sweep.csv" >&2; exit 2
+fi
+if [ ! -s "$TMP/gd/sweep.png" ]; then
+  echo "bench: geardyn drew no plots (PLplot cairo missing?): its 'with plots' figures are not" >&2
+  echo "       what they say" >&2; exit 2
+fi
 echo "SciPy solve_ivp(RK45) running (about a minute or two) ..."
 t0=$(now)
 "$PY" "$HERE/scipy_model.py" sweep --from-rpm "$FROM" --to-rpm "$TO" --points "$POINTS" \
