@@ -225,7 +225,9 @@ gd_status gd_mesh_set_mods(gd_mesh *mesh, const gd_mesh_mods *mods, gd_error *er
 
 /** Tip-relief part of the separation of the pair of age `age` (mesh cycles since it entered
  *  contact; its contact point is l1 = T1 → start of active profile + age · p_b): C_1 at
- *  the pinion tip distance plus C_2 at the gear's, m (0 without relief). Pure. */
+ *  the pinion tip distance plus C_2 at the gear's, m (0 without relief). Not limited to the
+ *  path: an age beyond a tip end (< 0 or > ε_α) sees that tip's full C_a; callers restrict
+ *  the age to [0, ε_α) (gd_stiffness_pair_relief returns 0 outside). Pure. */
 double gd_mesh_relief_separation(const gd_mesh *mesh, double age);
 /** 1 if a tip relief is set on either gear. */
 int gd_mesh_has_relief(const gd_mesh *mesh);

@@ -136,7 +136,6 @@ gd_status gd_mesh_set_mods(gd_mesh *mesh, const gd_mesh_mods *mods, gd_error *er
   return GD_OK;
 }
 
-/* (c − j) mod z in [0, z). */
 double gd_mesh_relief_separation(const gd_mesh *mesh, double age) {
   const double l1 = mesh->l_sap1 + age * mesh->pb; /* = gd_mesh_l1 of (frac(age), ⌊age⌋) */
   const double l2 = mesh->t1t2 - l1;
@@ -153,6 +152,7 @@ int gd_mesh_has_relief(const gd_mesh *mesh) {
   return mesh->mods[GD_PINION].tip_relief > 0.0 || mesh->mods[GD_GEAR].tip_relief > 0.0;
 }
 
+/* (c − j) mod z in [0, z). */
 static long tooth_of(long c, int j, int z) {
   const long r = (c - (long)j) % (long)z;
   return r < 0 ? r + (long)z : r;
