@@ -924,14 +924,27 @@ static double pe_mesh_eval(const void *state, double p, double x, double *force,
     }
   }
   if (kappa != NULL) {
+    /* the weights of gd_stiffness_pair_weights: the load shares with relief, else κ_j */
     const int ns = st->n_slot;
-    const double *kap = st->kapc + s * (size_t)ns * GD_CUBIC_N;
+    const double *kap = (st->relief != NULL ? st->sigc : st->kapc) + s * (size_t)ns * GD_CUBIC_N;
     for (int j = 0; j < n; ++j) {
       kappa[j] = j < ns && p + (double)j < st->eps ? gd_cubic_eval(kap + j * GD_CUBIC_N, d)
                                                     : 0.0;
     }
   }
   return k;
+}
+
+/* Load shares σ_j of the pairs of ages w + j at wrapped phase w (0 out of contact). */
+static void pe_pair_shares(const void *state, double w, int n, double *share) {
+  const pe_state *st = state;
+  const int ns = st->n_slot;
+  const size_t s = pe_segment(st, w);
+  const double d = w - st->node_p[s];
+  const double *sig = st->sigc + s * (size_t)ns * GD_CUBIC_N;
+  for (int j = 0; j < n; ++j) {
+    share[j] = j < ns && w + (double)j < st->eps ? gd_cubic_eval(sig + j * GD_CUBIC_N, d) : 0.0;
+  }
 }
 
 const gd_stiffness_type gd_stiffness_type_potential_energy = {
@@ -946,6 +959,7 @@ const gd_stiffness_type gd_stiffness_type_potential_energy = {
     .pairs_eval = pe_pairs_eval,
     .pair_relief = pe_pair_relief,
     .mesh_eval = pe_mesh_eval,
+    .pair_shares = pe_pair_shares,
 };
 
 /* ---- Tables over a torque grid ------------------------------------------------------- */

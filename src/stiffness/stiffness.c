@@ -129,7 +129,11 @@ int gd_stiffness_pair_weights(const gd_stiffness *s, double w, double eps, int m
   while (n < max && w + (double)n < eps) {
     ++n;
   }
-  gd_stiffness_pairs_eval(s, w, n, NULL, weight, NULL);
+  if (s->has_relief && s->type->pair_shares != NULL) {
+    s->type->pair_shares(s->state, w, n, weight);
+  } else {
+    gd_stiffness_pairs_eval(s, w, n, NULL, weight, NULL);
+  }
   *total = 0.0;
   for (int j = 0; j < n; ++j) {
     if (weight[j] < 0.0) {
@@ -165,7 +169,11 @@ double gd_stiffness_mesh_eval_generic(const gd_stiffness *s, double p, double x,
     *force = gd_stiffness_load_force(s, p, x);
   }
   if (kappa != NULL) {
-    gd_stiffness_pairs_eval(s, p, n, NULL, kappa, NULL);
+    if (s->has_relief && s->type->pair_shares != NULL) { /* gd_stiffness_pair_weights' rule */
+      s->type->pair_shares(s->state, p, n, kappa);
+    } else {
+      gd_stiffness_pairs_eval(s, p, n, NULL, kappa, NULL);
+    }
   }
   return s->type->eval(s->state, p);
 }

@@ -54,6 +54,9 @@ struct gd_stiffness_type {
   /** Optional: gd_stiffness_mesh_eval at a wrapped phase p with one table lookup. */
   double (*mesh_eval)(const void *state, double p, double x, double *force, int n,
                       double *kappa);
+  /** Optional (with pair_relief): the load shares σ_j = F_j / F of the pairs of ages w + j,
+   *  j < n, at the configured load, wrapped phase w (gd_stiffness_pair_weights with relief). */
+  void (*pair_shares)(const void *state, double w, int n, double *share);
 };
 
 /** Stiffness of one tooth pair that entered contact `age` mesh cycles ago, N/m, or −1 if the
@@ -77,8 +80,11 @@ int gd_stiffness_has_relief(const gd_stiffness *s);
 static inline void gd_stiffness_pairs_eval(const gd_stiffness *s, double age0, int n,
                                            const double *u, double *kappa, double *force);
 /* Load-share weights of the pairs in contact at wrapped phase w (pair j of age w + j, ages
- * below eps, at most max pairs): their stiffnesses κ_j from one lookup, 1 for a model that
- * does not resolve pairs (κ < 0); returns their count and writes Σ weight into *total. */
+ * below eps, at most max pairs): their stiffnesses κ_j from one lookup (all pairs
+ * compressed alike: the shares are κ_j / Σκ), their load shares σ_j of the load sharing
+ * with tip relief (a relieved pair is compressed by less: F_j = κ_j (δ − g_j), not ∝ κ_j),
+ * 1 for a model that does not resolve pairs (κ < 0); returns their count and writes
+ * Σ weight into *total. */
 int gd_stiffness_pair_weights(const gd_stiffness *s, double w, double eps, int max,
                               double *weight, double *total);
 
@@ -105,8 +111,9 @@ double gd_stiffness_load_force(const gd_stiffness *s, double phase, double x);
 /** Everything the lumped right-hand side asks of the model at one phase, with one table
  *  lookup where the model has mesh_eval: returns k(phase), N/m (gd_stiffness_eval); if force
  *  is not NULL, *force = gd_stiffness_load_force(phase, x); if kappa is not NULL, kappa[j]
- *  for j < n as gd_stiffness_pairs_eval(frac(phase), n, NULL, kappa, NULL) (the friction's
- *  load-share weights). The same values as those calls, bit for bit. Pure, thread-safe. */
+ *  for j < n the weights of gd_stiffness_pair_weights at frac(phase) (κ_j, or σ_j with tip
+ *  relief: the friction's load-share weights). The same values as those calls, bit for bit.
+ *  Pure, thread-safe. */
 static inline double gd_stiffness_mesh_eval(const gd_stiffness *s, double phase, double x,
                                             double *force, int n, double *kappa);
 

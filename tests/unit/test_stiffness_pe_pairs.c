@@ -268,12 +268,74 @@ static void test_relief_static_load_back(void **state) {
   gd_pair_destroy(&pair);
 }
 
+/* Load-share weights with tip relief (gd_stiffness_pair_weights, used by friction and the
+ * root-stress tracker): the load sharing's own shares F_j / F (gd_mesh_solve_at with the
+ * same reliefs) at the table nodes, 1e-11 (measured 8.8e-13); between the nodes within 1e-6
+ * (interpolation; measured 1.2e-9).
+ * The stiffness ratio κ_j / Σκ, right without relief, is off by several percentage points
+ * here (a relieved pair is compressed by less than its mate); the test asserts that the two
+ * differ by more than 1e-2 somewhere, so that it tests the relief case at all. */
+static void test_relief_load_shares(void **state) {
+  (void)state;
+  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
+  gd_error err = {0};
+  gd_mesh_mods mods = {0};
+  mods.gear[GD_PINION].tip_relief = RELIEF_UM * 1e-6;
+  mods.gear[GD_GEAR].tip_relief = RELIEF_UM * 1e-6;
+  gd_stiffness_params sp = {.model = "potential_energy", .torque = 500.0, .mods = &mods};
+  gd_stiffness *s = NULL;
+  assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_OK);
+  gd_mesh *mesh = NULL;
+  assert_int_equal(gd_mesh_create(pair, NULL, &mesh, &err), GD_OK);
+  assert_int_equal(gd_mesh_set_mods(mesh, &mods, &err), GD_OK);
+  const gd_pair_geom *g = gd_pair_get_geom(pair);
+  const double eps = g->contact_ratio, f_eps = eps - floor(eps);
+  const double force = 500.0 / g->gear[GD_PINION].base_radius;
+  double kappa_off = 0.0, worst_node = 0.0, worst_off = 0.0;
+  for (int i = 0; i < 2 * PE_TABLE_PHASES; ++i) {
+    const int node = i % 2 == 0;
+    const double p = node ? (double)(i / 2) / PE_TABLE_PHASES
+                          : fmod(0.5 + (double)i * 0.6180339887498949, 1.0);
+    if (fabs(p - f_eps) < 1e-6 || p < 1e-6) {
+      continue; /* the jumps */
+    }
+    double w[GD_MESH_MAX_PAIRS], total = 0.0;
+    const int n = gd_stiffness_pair_weights(s, p, eps, GD_MESH_MAX_PAIRS, w, &total);
+    gd_mesh_state ms;
+    assert_int_equal(gd_mesh_solve_at(mesh, 0, p, force, &ms, &err), GD_OK);
+    assert_int_equal(n, ms.n_pairs);
+    double ksum = 0.0;
+    for (int j = 0; j < n; ++j) {
+      ksum += gd_stiffness_pair_stiffness(s, p + j);
+    }
+    for (int j = 0; j < n; ++j) {
+      const double dev = fabs(w[j] / total - ms.share[j]);
+      if (node) {
+        worst_node = fmax(worst_node, dev);
+      } else {
+        worst_off = fmax(worst_off, dev);
+      }
+      kappa_off = fmax(kappa_off, fabs(gd_stiffness_pair_stiffness(s, p + j) / ksum - ms.share[j]));
+    }
+  }
+  print_message("relief %g um: load-share weights vs the load sharing: %.2e at nodes, %.2e off "
+                "nodes (stiffness ratio: %.3f)\n",
+                RELIEF_UM, worst_node, worst_off, kappa_off);
+  assert_true(worst_node <= 1e-11);
+  assert_true(worst_off <= 1e-6);
+  assert_true(kappa_off > 1e-2);
+  gd_mesh_destroy(&mesh);
+  gd_stiffness_destroy(&s);
+  gd_pair_destroy(&pair);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_sum_and_shares),
       cmocka_unit_test(test_per_pair_model),
       cmocka_unit_test(test_relief_static_load),
       cmocka_unit_test(test_relief_static_load_back),
+      cmocka_unit_test(test_relief_load_shares),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
