@@ -21,6 +21,7 @@
 
 #include <cmocka.h>
 #include <math.h>
+#include <string.h>
 
 #include "geardyn/gd_dynamics.h"
 #include "geardyn/gd_stiffness.h"
@@ -129,22 +130,50 @@ static void test_per_pair_model(void **state) {
  * more than their share and the test failed. */
 #define RELIEF_UM 10.0
 
+/* The Table-1 pair at 500 N·m with tip reliefs (µm) on pinion and gear: the potential_energy
+ * stiffness, the per-pair model on it, and a mesh with the same reliefs (the reference load
+ * sharing, gd_mesh_solve_at). */
+typedef struct {
+  gd_pair *pair;
+  gd_mesh_mods mods;
+  gd_stiffness *s;
+  gd_model *m;
+  gd_mesh *mesh;
+} relief_case;
+
+static void relief_case_make(relief_case *c, double pinion_um, double gear_um) {
+  gd_error err = {0};
+  c->pair = gd_test_pair_new(gd_test_paper_pair());
+  memset(&c->mods, 0, sizeof c->mods);
+  c->mods.gear[GD_PINION].tip_relief = pinion_um * 1e-6;
+  c->mods.gear[GD_GEAR].tip_relief = gear_um * 1e-6;
+  gd_stiffness_params sp = {.model = "potential_energy", .torque = 500.0, .mods = &c->mods};
+  c->s = NULL;
+  assert_int_equal(gd_stiffness_create(c->pair, &sp, &c->s, &err), GD_OK);
+  gd_model_params mp = {.torque = 500.0, .contact_model = GD_CONTACT_MODEL_PER_PAIR};
+  c->m = NULL;
+  assert_int_equal(gd_model_create(c->pair, c->s, &mp, &c->m, &err), GD_OK);
+  c->mesh = NULL;
+  assert_int_equal(gd_mesh_create(c->pair, NULL, &c->mesh, &err), GD_OK);
+  assert_int_equal(gd_mesh_set_mods(c->mesh, &c->mods, &err), GD_OK);
+}
+
+static void relief_case_free(relief_case *c) {
+  gd_mesh_destroy(&c->mesh);
+  gd_model_destroy(&c->m);
+  gd_stiffness_destroy(&c->s);
+  gd_pair_destroy(&c->pair);
+}
+
 static void test_relief_static_load(void **state) {
   (void)state;
-  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
+  relief_case c;
+  relief_case_make(&c, RELIEF_UM, RELIEF_UM);
+  gd_pair *pair = c.pair;
+  gd_stiffness *s = c.s;
+  gd_model *m = c.m;
+  gd_mesh *mesh = c.mesh;
   gd_error err = {0};
-  gd_mesh_mods mods = {0};
-  mods.gear[GD_PINION].tip_relief = RELIEF_UM * 1e-6;
-  mods.gear[GD_GEAR].tip_relief = RELIEF_UM * 1e-6;
-  gd_stiffness_params sp = {.model = "potential_energy", .torque = 500.0, .mods = &mods};
-  gd_stiffness *s = NULL;
-  assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_OK);
-  gd_model_params mp = {.torque = 500.0, .contact_model = GD_CONTACT_MODEL_PER_PAIR};
-  gd_model *m = NULL;
-  assert_int_equal(gd_model_create(pair, s, &mp, &m, &err), GD_OK);
-  gd_mesh *mesh = NULL;
-  assert_int_equal(gd_mesh_create(pair, NULL, &mesh, &err), GD_OK);
-  assert_int_equal(gd_mesh_set_mods(mesh, &mods, &err), GD_OK);
   const gd_pair_geom *g = gd_pair_get_geom(pair);
   const double rb1 = g->gear[GD_PINION].base_radius;
   const double force = 500.0 / rb1;
@@ -182,10 +211,7 @@ static void test_relief_static_load(void **state) {
                 RELIEF_UM, worst_node, worst_off);
   assert_true(worst_node <= 1e-9);
   assert_true(worst_off <= 1e-6);
-  gd_mesh_destroy(&mesh);
-  gd_model_destroy(&m);
-  gd_stiffness_destroy(&s);
-  gd_pair_destroy(&pair);
+  relief_case_free(&c);
 }
 
 /* The same on the back flank: a back pair of back age b sits where the working pair of age
@@ -200,20 +226,13 @@ static void test_relief_static_load(void **state) {
 
 static void test_relief_static_load_back(void **state) {
   (void)state;
-  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
+  relief_case c;
+  relief_case_make(&c, RELIEF_UM, GEAR_RELIEF_UM); /* unequal: g(a) != g(ε − a) */
+  gd_pair *pair = c.pair;
+  gd_stiffness *s = c.s;
+  gd_model *m = c.m;
+  gd_mesh *mesh = c.mesh;
   gd_error err = {0};
-  gd_mesh_mods mods = {0};
-  mods.gear[GD_PINION].tip_relief = RELIEF_UM * 1e-6;
-  mods.gear[GD_GEAR].tip_relief = GEAR_RELIEF_UM * 1e-6; /* unequal: g(a) != g(ε − a) */
-  gd_stiffness_params sp = {.model = "potential_energy", .torque = 500.0, .mods = &mods};
-  gd_stiffness *s = NULL;
-  assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_OK);
-  gd_model_params mp = {.torque = 500.0, .contact_model = GD_CONTACT_MODEL_PER_PAIR};
-  gd_model *m = NULL;
-  assert_int_equal(gd_model_create(pair, s, &mp, &m, &err), GD_OK);
-  gd_mesh *mesh = NULL;
-  assert_int_equal(gd_mesh_create(pair, NULL, &mesh, &err), GD_OK);
-  assert_int_equal(gd_mesh_set_mods(mesh, &mods, &err), GD_OK);
   const gd_pair_geom *g = gd_pair_get_geom(pair);
   const double rb1 = g->gear[GD_PINION].base_radius;
   const double jn = gd_pair_get_params(pair)->backlash;
@@ -262,10 +281,7 @@ static void test_relief_static_load_back(void **state) {
   }
   assert_true(checked > 200);
   assert_true(doubles > 10);
-  gd_mesh_destroy(&mesh);
-  gd_model_destroy(&m);
-  gd_stiffness_destroy(&s);
-  gd_pair_destroy(&pair);
+  relief_case_free(&c);
 }
 
 /* Load-share weights with tip relief (gd_stiffness_pair_weights, used by friction and the
@@ -277,17 +293,12 @@ static void test_relief_static_load_back(void **state) {
  * differ by more than 1e-2 somewhere, so that it tests the relief case at all. */
 static void test_relief_load_shares(void **state) {
   (void)state;
-  gd_pair *pair = gd_test_pair_new(gd_test_paper_pair());
+  relief_case c;
+  relief_case_make(&c, RELIEF_UM, RELIEF_UM);
+  gd_pair *pair = c.pair;
+  gd_stiffness *s = c.s;
+  gd_mesh *mesh = c.mesh;
   gd_error err = {0};
-  gd_mesh_mods mods = {0};
-  mods.gear[GD_PINION].tip_relief = RELIEF_UM * 1e-6;
-  mods.gear[GD_GEAR].tip_relief = RELIEF_UM * 1e-6;
-  gd_stiffness_params sp = {.model = "potential_energy", .torque = 500.0, .mods = &mods};
-  gd_stiffness *s = NULL;
-  assert_int_equal(gd_stiffness_create(pair, &sp, &s, &err), GD_OK);
-  gd_mesh *mesh = NULL;
-  assert_int_equal(gd_mesh_create(pair, NULL, &mesh, &err), GD_OK);
-  assert_int_equal(gd_mesh_set_mods(mesh, &mods, &err), GD_OK);
   const gd_pair_geom *g = gd_pair_get_geom(pair);
   const double eps = g->contact_ratio, f_eps = eps - floor(eps);
   const double force = 500.0 / g->gear[GD_PINION].base_radius;
@@ -324,9 +335,7 @@ static void test_relief_load_shares(void **state) {
   assert_true(worst_node <= 1e-11);
   assert_true(worst_off <= 1e-6);
   assert_true(kappa_off > 1e-2);
-  gd_mesh_destroy(&mesh);
-  gd_stiffness_destroy(&s);
-  gd_pair_destroy(&pair);
+  relief_case_free(&c);
 }
 
 int main(void) {
