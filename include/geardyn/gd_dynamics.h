@@ -79,6 +79,9 @@ typedef struct {
   int loaded;        /**< contact mode of the pair (its deflection > 0) */
 } gd_pair_obs;
 
+/** Most working pairs an observation lists (gd_model_obs.pair_load). */
+#define GD_MODEL_OBS_MAX_PAIRS 8
+
 /** Everything observable at one instant. */
 typedef struct {
   double time;          /**< s */
@@ -98,6 +101,13 @@ typedef struct {
   double friction_moment1; /**< M_f1, N·m (0 without friction) */
   double friction_moment2; /**< M_f2, N·m */
   double friction_power;   /**< P_f = Σ µ F_j |u1 − u2|, W */
+  /** Per-pair contact: the working pairs' own loads, slot j = 0 … n_pair_loads − 1 (the
+   *  newest first), pair_age[j] mesh cycles since it entered contact, pair_load[j] its force
+   *  (N, >= 0: 0 when unloaded, pulled by the damping or out of contact). The lumped model
+   *  lists none (n_pair_loads = 0): there the root-stress tracker shares F by stiffness. */
+  int n_pair_loads;
+  double pair_age[GD_MODEL_OBS_MAX_PAIRS];
+  double pair_load[GD_MODEL_OBS_MAX_PAIRS];
 } gd_model_obs;
 
 typedef struct gd_model gd_model;

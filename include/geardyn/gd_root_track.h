@@ -81,8 +81,15 @@ int gd_root_track_pairs(const gd_root_track *t, double phase, double window_phas
 void gd_root_track_max(const gd_root_track *t, double phase, double window_phase, double force,
                        double *sigma_pinion, double *sigma_gear);
 
+/** gd_root_track_pairs for an observation of the model: per-pair contact (obs->n_pair_loads
+ *  > 0) each loaded working pair with its own load and age (share = its part of their sum);
+ *  the lumped model: gd_root_track_pairs(obs->mesh_phase, window_phase, force). */
+int gd_root_track_pairs_obs(const gd_root_track *t, const gd_model_obs *obs,
+                            gd_root_pair_load *out);
+
 /** Same as gd_root_track_max for an observation of the model (obs->mesh_phase,
- *  window_phase, force). */
+ *  window_phase, force), or with per-pair contact the max over the pairs of
+ *  gd_root_track_pairs_obs (each pair's own load). */
 void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, double *sigma_pinion,
                            double *sigma_gear);
 
@@ -103,6 +110,10 @@ double gd_root_track_entry_phase(double phase);
  *  a2 = (p − entry_phase) mod z2. Pure, no allocation. */
 void gd_root_track_tracked(const gd_root_track *t, double entry_phase, double phase,
                            double window_phase, double force, double sigma[2]);
+/** gd_root_track_tracked for an observation of the model; with per-pair contact the tracked
+ *  teeth's pairs carry their own loads (gd_root_track_pairs_obs). */
+void gd_root_track_tracked_obs(const gd_root_track *t, double entry_phase,
+                               const gd_model_obs *obs, double sigma[2]);
 
 /** Root stress (Pa) of the pinion [0] and gear [1] tooth of a pair of age `age` (in
  *  [0, ε_α]) carrying the normal load `load` (N), evaluated exactly with

@@ -193,10 +193,58 @@ void gd_root_track_max(const gd_root_track *t, double phase, double window_phase
   *sigma_gear = s2;
 }
 
+/* A pair of an observation's list (per-pair contact) in the tracker's form; 0 if it is
+ * not in geometric contact (age outside [0, ε_α), as gd_root_track_pairs counts). */
+static int obs_pair(const gd_root_track *t, const gd_model_obs *obs, int j, gd_root_pair_load *p) {
+  const double age = obs->pair_age[j];
+  const double load = obs->pair_load[j] > 0.0 ? obs->pair_load[j] : 0.0;
+  if (!(age >= 0.0 && age < t->eps)) {
+    return 0;
+  }
+  p->age = age;
+  p->load = load;
+  load_radii(t, age, &p->position, p->radius);
+  p->sigma[GD_PINION] = load * unit_stress(t, GD_PINION, age);
+  p->sigma[GD_GEAR] = load * unit_stress(t, GD_GEAR, age);
+  return 1;
+}
+
+int gd_root_track_pairs_obs(const gd_root_track *t, const gd_model_obs *obs,
+                            gd_root_pair_load *out) {
+  if (obs->n_pair_loads <= 0) {
+    return gd_root_track_pairs(t, obs->mesh_phase, obs->window_phase, obs->force, out);
+  }
+  int n = 0;
+  double total = 0.0;
+  for (int j = 0; j < obs->n_pair_loads && n < GD_ROOT_TRACK_MAX_PAIRS; ++j) {
+    if (obs_pair(t, obs, j, &out[n])) {
+      total += out[n].load;
+      ++n;
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    out[k].share = total > 0.0 ? out[k].load / total : 0.0;
+  }
+  return n;
+}
+
 void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, double *sigma_pinion,
                            double *sigma_gear) {
-  gd_root_track_max(t, obs->mesh_phase, obs->window_phase, obs->force, sigma_pinion,
-                    sigma_gear);
+  if (obs->n_pair_loads <= 0) {
+    gd_root_track_max(t, obs->mesh_phase, obs->window_phase, obs->force, sigma_pinion,
+                      sigma_gear);
+    return;
+  }
+  double s1 = 0.0, s2 = 0.0;
+  for (int j = 0; j < obs->n_pair_loads; ++j) {
+    gd_root_pair_load p;
+    if (obs_pair(t, obs, j, &p)) {
+      s1 = gd_fmax(s1, p.sigma[GD_PINION]);
+      s2 = gd_fmax(s2, p.sigma[GD_GEAR]);
+    }
+  }
+  *sigma_pinion = s1;
+  *sigma_gear = s2;
 }
 
 /** Largest distance (mesh cycles) between the age of the tracked tooth computed from the
@@ -210,15 +258,9 @@ void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, doub
 
 double gd_root_track_entry_phase(double phase) { return ceil(phase - GD_ROOT_TRACK_ENTRY_TOL); }
 
-void gd_root_track_tracked(const gd_root_track *t, double entry_phase, double phase,
-                           double window_phase, double force, double sigma[2]) {
-  sigma[GD_PINION] = 0.0;
-  sigma[GD_GEAR] = 0.0;
-  if (!(force > 0.0)) {
-    return;
-  }
-  gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
-  const int n = gd_root_track_pairs(t, phase, window_phase, force, pl);
+/* The tracked teeth among the pairs pl[0 … n−1] at mesh phase `phase`. */
+static void tracked_among(const gd_root_track *t, double entry_phase, double phase,
+                          const gd_root_pair_load *pl, int n, double sigma[2]) {
   const double d = phase - entry_phase;
   for (int i = 0; i < 2; ++i) {
     const double z = t->teeth[i];
@@ -231,4 +273,30 @@ void gd_root_track_tracked(const gd_root_track *t, double entry_phase, double ph
       }
     }
   }
+}
+
+void gd_root_track_tracked(const gd_root_track *t, double entry_phase, double phase,
+                           double window_phase, double force, double sigma[2]) {
+  sigma[GD_PINION] = 0.0;
+  sigma[GD_GEAR] = 0.0;
+  if (!(force > 0.0)) {
+    return;
+  }
+  gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
+  const int n = gd_root_track_pairs(t, phase, window_phase, force, pl);
+  tracked_among(t, entry_phase, phase, pl, n, sigma);
+}
+
+void gd_root_track_tracked_obs(const gd_root_track *t, double entry_phase,
+                               const gd_model_obs *obs, double sigma[2]) {
+  if (obs->n_pair_loads <= 0) {
+    gd_root_track_tracked(t, entry_phase, obs->mesh_phase, obs->window_phase, obs->force,
+                          sigma);
+    return;
+  }
+  sigma[GD_PINION] = 0.0;
+  sigma[GD_GEAR] = 0.0;
+  gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
+  const int n = gd_root_track_pairs_obs(t, obs, pl);
+  tracked_among(t, entry_phase, obs->mesh_phase, pl, n, sigma);
 }

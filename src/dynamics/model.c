@@ -502,6 +502,7 @@ void gd_model_observe(const gd_model *m, double t, const double *y, gd_model_obs
       obs->stiffness = gd_stiffness_load_force(m->stiffness, q.pk, u) / u;
     }
   }
+  obs->n_pair_loads = 0; /* the lumped model does not resolve the pairs' loads */
   obs->friction_moment1 = 0.0;
   obs->friction_moment2 = 0.0;
   obs->friction_power = 0.0;

@@ -34,6 +34,9 @@
 
 #include "stiffness/stiffness_impl.h"
 
+_Static_assert(GD_MODEL_MAX_SLOTS <= GD_MODEL_OBS_MAX_PAIRS,
+               "gd_model_obs lists every slot's pair load");
+
 
 static double frac(double v) { return gd_phase_wrap(v); }
 
@@ -479,6 +482,12 @@ void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->contact = summary(m->pairs, &q);
   gd_pair_loads load;
   obs->force = pairs_force(m, &q, &load);
+  /* the working pairs' own loads (for the root-stress tracker) */
+  obs->n_pair_loads = m->pairs->n;
+  for (int j = 0; j < m->pairs->n; ++j) {
+    obs->pair_age[j] = q.u + (double)j;
+    obs->pair_load[j] = load.w[j];
+  }
   if (m->load_dependent) {
     /* the secant stiffness of every working pair at its current deflection */
     obs->stiffness = 0.0;

@@ -99,8 +99,7 @@ int gd_timecsv_row(const gd_model_obs *obs, void *ctx) {
       w->have_entry = 1;
     }
     double sig[2];
-    gd_root_track_tracked(w->root, w->entry_phase, obs->mesh_phase, obs->window_phase,
-                          obs->force, sig);
+    gd_root_track_tracked_obs(w->root, w->entry_phase, obs, sig);
     if (fprintf(w->file.fp, "," GD_OUT_NUM "," GD_OUT_NUM, sig[0] * GD_OUT_MPA_PER_PA,
                 sig[1] * GD_OUT_MPA_PER_PA) < 0) {
       w->failed = 1;

@@ -230,6 +230,67 @@ static double dte_line(const double *dte, size_t n, unsigned cycles, double orde
   return a;
 }
 
+/* Root stress with per-pair contact: each pair's own force (the early tooth carries more),
+ * not a share of the mesh force. At quasi-static states over two mesh cycles around the
+ * early pinion tooth 0 (+10 µm), the tracker's maximum (gd_root_track_observe) equals the
+ * maximum over the loaded working pairs of the exact root-section stress of each pair's own
+ * force at its own age (gd_model_observe_pairs, gd_root_track_stress_exact: no table;
+ * 1e-6, the table's interpolation), and in double contact it differs from the stiffness
+ * share of the mesh force (gd_root_track_max) by more than 1 %: the test sees the pair
+ * loads. */
+static void test_root_stress_own_pair_force(void **state) {
+  (void)state;
+  gd_model_params mp = gd_test_model_params();
+  mp.te_amplitude = 0.0;
+  mp.contact_model = GD_CONTACT_MODEL_PER_PAIR;
+  double e1[49] = {0.0};
+  e1[0] = 10e-6;
+  mp.pitch_error[GD_PINION] = e1;
+  mp.n_pitch_error[GD_PINION] = 49;
+  gd_test_case c;
+  gd_test_paper_case(&c, GD_TEST_RAMP, &mp);
+  gd_root_track *rt = NULL;
+  gd_error err;
+  assert_int_equal(gd_root_track_create(c.pair, c.stiffness, &rt, &err), GD_OK);
+  gd_model_set_operating_point(c.model, 100.0 * GD_TEST_RPM, 0.0);
+  const double fm = gd_model_mesh_frequency(c.model);
+  double y[GD_MODEL_DIM];
+  gd_model_static_state(c.model, y);
+  double worst = 0.0, differs = 0.0;
+  for (int i = 0; i < 64; ++i) {
+    const double p = -0.5 + 2.0 * ((double)i + 0.5) / 64.0;
+    const double t = p / fm;
+    gd_model_sync_contact(c.model, t, y);
+    gd_model_obs o;
+    gd_model_observe(c.model, t, y, &o);
+    assert_true(o.n_pair_loads > 0);
+    double s1, s2;
+    gd_root_track_observe(rt, &o, &s1, &s2);
+    gd_pair_obs po[16];
+    const size_t n = gd_model_observe_pairs(c.model, t, y, po, 16);
+    double e1max = 0.0, e2max = 0.0;
+    for (size_t k = 0; k < n; ++k) {
+      if (po[k].back || !po[k].loaded || !(po[k].force > 0.0)) {
+        continue;
+      }
+      double sig[2];
+      assert_int_equal(gd_root_track_stress_exact(rt, po[k].age, po[k].force, sig, &err), GD_OK);
+      e1max = fmax(e1max, sig[GD_PINION]);
+      e2max = fmax(e2max, sig[GD_GEAR]);
+    }
+    worst = fmax(worst, fmax(fabs(s1 - e1max) / e1max, fabs(s2 - e2max) / e2max));
+    double l1, l2;
+    gd_root_track_max(rt, o.mesh_phase, o.window_phase, o.force, &l1, &l2);
+    differs = fmax(differs, fabs(l1 - s1) / s1);
+  }
+  print_message("root stress from the pairs' own forces: %.2e against the exact section, "
+                "%.3f from the stiffness share\n", worst, differs);
+  assert_true(worst <= 1e-6);
+  assert_true(differs > 0.01);
+  gd_root_track_destroy(&rt);
+  gd_test_case_free(&c);
+}
+
 static void test_pitch_error_once_per_revolution(void **state) {
   (void)state;
   double e1[49] = {0.0};
@@ -473,6 +534,7 @@ int main(void) {
       cmocka_unit_test(test_record_periods),
       cmocka_unit_test(test_record_periods_z1_divides_z2),
       cmocka_unit_test(test_back_offset),
+      cmocka_unit_test(test_root_stress_own_pair_force),
       cmocka_unit_test(test_pair_sum_and_force_balance),
       cmocka_unit_test(test_early_tooth_carries_more),
       cmocka_unit_test(test_reduces_to_lumped_ramp),

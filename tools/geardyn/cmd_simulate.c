@@ -48,8 +48,7 @@ typedef struct {
 
 static int keep_root_rows(sim_samples *s, const gd_model_obs *obs) {
   gd_root_pair_load pl[GD_ROOT_TRACK_MAX_PAIRS];
-  const int n =
-      gd_root_track_pairs(s->root, obs->mesh_phase, obs->window_phase, obs->force, pl);
+  const int n = gd_root_track_pairs_obs(s->root, obs, pl);
   for (int j = 0; j < n; ++j) {
     if (s->n_rows == s->cap_rows) {
       const size_t cap = s->cap_rows > 0 ? 2u * s->cap_rows : 1024u;
