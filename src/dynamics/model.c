@@ -67,23 +67,18 @@ static void model_balance_load(gd_model *m) {
   double sum = 0.0;
   for (int i = 0; i < GD_BALANCE_SAMPLES; ++i) {
     const double p = ((double)i + 0.5) / (double)GD_BALANCE_SAMPLES;
-    /* the stiffness shares of the pairs do not depend on F: looked up once per sample, the
-     * pair loads then formed as gd_friction_eval forms them (same values) */
-    double weight[GD_FRICTION_MAX_PAIRS], load[GD_FRICTION_MAX_PAIRS];
+    /* the load shares of the pairs do not depend on F: looked up once per sample and
+     * handed to the friction (the values gd_friction_eval would look up) */
+    double weight[GD_FRICTION_MAX_PAIRS];
     double total = 0.0;
     const int n = gd_stiffness_pair_weights(m->stiffness, p, eps, (int)ceil(eps), weight, &total);
     double f = t1 / m->rb1;
-    gd_friction_eval_result fr = {0.0, 0.0, 0.0, 0};
-    for (int k = 0; k <= GD_BALANCE_SWEEPS; ++k) {
-      const double per_weight = f / total;
-      for (int j = 0; j < n; ++j) {
-        load[j] = weight[j] * per_weight;
-      }
-      gd_friction_eval_loads(m->friction, p, m->speed, load, n, &fr);
-      if (k < GD_BALANCE_SWEEPS) {
-        f = (t1 - fr.moment1) / m->rb1;
-      }
+    gd_friction_eval_result fr;
+    for (int k = 0; k < GD_BALANCE_SWEEPS; ++k) {
+      gd_friction_eval_kappa(m->friction, p, m->speed, f, weight, n, &fr);
+      f = (t1 - fr.moment1) / m->rb1;
     }
+    gd_friction_eval_kappa(m->friction, p, m->speed, f, weight, n, &fr);
     sum += m->rb2 * f + fr.moment2;
   }
   m->load_torque2 = sum / (double)GD_BALANCE_SAMPLES;

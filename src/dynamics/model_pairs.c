@@ -197,6 +197,7 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
   gd_model_common_kin(m, t, y, &q->phase, &q->te, &q->x, &q->xdot);
   q->pk = model_window_phase(m, q->phase);
   slot_errors(m, q);
+  int have_back = 1; /* kb holds the back slots */
   if (pp->seg && pp->linear) {
     const double dp = q->pk - pp->pa;
     for (int j = 0; j < n; ++j) {
@@ -220,23 +221,15 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
     }
     slots_eval(m, q->pk, q->nw, q->nb, seg_back, ld ? uw : NULL, ld ? ub : NULL, q->kw, q->kb,
                q->fw_el, q->fb_el);
-    if (!seg_back) { /* kb is not read (every use is behind a loaded back slot's bit) */
-      q->u = q->pk - q->nw;
-      q->v = q->pk + pp->delta - q->nb;
-      double kw_sum = 0.0;
-      for (int j = 0; j < n; ++j) {
-        kw_sum += q->kw[j];
-      }
-      q->kw_sum = kw_sum;
-      q->kb_sum = 0.0;
-      return;
-    }
+    have_back = seg_back; /* else kb is not read (every use is behind a loaded back bit) */
   }
   q->u = q->pk - q->nw;
   q->v = q->pk + pp->delta - q->nb;
   double kw_sum = 0.0, kb_sum = 0.0;
   for (int j = 0; j < n; ++j) {
     kw_sum += q->kw[j];
+  }
+  for (int j = 0; have_back && j < n; ++j) {
     kb_sum += q->kb[j];
   }
   q->kw_sum = kw_sum;
@@ -262,10 +255,11 @@ static inline double back_elastic(const gd_model *m, const gd_pkin *q, int j, do
   return m->load_dependent ? q->fb_el[j] : q->kb[j] * dj;
 }
 
-/* Pair loads for friction: the working pairs' forces and the back pairs' compressive
- * loads (−F_j), N, 0 where a pair is unloaded or pulled (damping); any_w, any_b: some pair
- * of that flank pushes. */
+/* Pair loads: fw, fb the pairs' forces F_j (0 where a pair is unloaded); for friction the
+ * working pairs' pushes w and the back pairs' compressive loads b (−F_j), N, 0 where a pair
+ * is unloaded or pulled (damping); any_w, any_b: some pair of that flank pushes. */
 typedef struct {
+  double fw[GD_MODEL_MAX_SLOTS], fb[GD_MODEL_MAX_SLOTS];
   double w[GD_MODEL_MAX_SLOTS], b[GD_MODEL_MAX_SLOTS];
   int any_w, any_b;
 } gd_pair_loads;
@@ -292,6 +286,8 @@ static double pairs_force(const gd_model *m, const gd_pkin *q, gd_pair_loads *lo
       fb += fbj;
     }
     if (load != NULL) {
+      load->fw[j] = fj;
+      load->fb[j] = fbj;
       load->w[j] = fj > 0.0 ? fj : 0.0;
       load->b[j] = fbj < 0.0 ? -fbj : 0.0;
       load->any_w |= fj > 0.0;
@@ -516,6 +512,8 @@ size_t gd_model_observe_pairs(const gd_model *m, double t, const double *y, gd_p
   }
   gd_pkin q;
   pairs_kin(m, t, y, GD_PKIN_ALL, &q);
+  gd_pair_loads load; /* the pairs' forces as the right-hand side forms them */
+  pairs_force(m, &q, &load);
   const double u = q.u, v = q.v;
   size_t k = 0;
   for (int back = 0; back < 2; ++back) {
@@ -534,19 +532,10 @@ size_t gd_model_observe_pairs(const gd_model *m, double t, const double *y, gd_p
       o->stiffness = back ? q.kb[j] : q.kw[j];
       o->loaded = (int)(((back ? pp->on_b : pp->on_w) >> j) & 1u);
       o->deflection = back ? -(q.x + m->backlash + q.eb[j]) : q.x + q.ew[j];
-      o->force = 0.0;
+      o->force = back ? load.fb[j] : load.fw[j];
       if (o->stiffness > 0.0 && m->load_dependent && o->deflection > 0.0) {
         /* the secant at the pair's current deflection */
-        const double fe = back ? q.fb_el[j] : q.fw_el[j];
-        const double c = pair_c(m, o->stiffness, back ? q.kb_sum : q.kw_sum);
-        o->stiffness = fe / o->deflection;
-        if (o->loaded) {
-          o->force = back ? -(fe - c * q.xdot) : fe + c * q.xdot;
-        }
-      } else if (o->loaded && o->stiffness > 0.0) {
-        const double c = pair_c(m, o->stiffness, back ? q.kb_sum : q.kw_sum);
-        o->force = back ? -(o->stiffness * o->deflection - c * q.xdot)
-                        : o->stiffness * o->deflection + c * q.xdot;
+        o->stiffness = (back ? q.fb_el[j] : q.fw_el[j]) / o->deflection;
       }
     }
   }
