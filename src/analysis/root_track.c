@@ -193,20 +193,14 @@ void gd_root_track_max(const gd_root_track *t, double phase, double window_phase
   *sigma_gear = s2;
 }
 
-/* A pair of an observation's list (per-pair contact) in the tracker's form; 0 if it is
- * not in geometric contact (age outside [0, ε_α), as gd_root_track_pairs counts). */
-static int obs_pair(const gd_root_track *t, const gd_model_obs *obs, int j, gd_root_pair_load *p) {
+/* Load (N, >= 0) of pair j of an observation's list (per-pair contact), or −1 if it is not
+ * in geometric contact (age outside [0, ε_α), as gd_root_track_pairs counts). */
+static double obs_pair_load(const gd_root_track *t, const gd_model_obs *obs, int j) {
   const double age = obs->pair_age[j];
-  const double load = obs->pair_load[j] > 0.0 ? obs->pair_load[j] : 0.0;
   if (!(age >= 0.0 && age < t->eps)) {
-    return 0;
+    return -1.0;
   }
-  p->age = age;
-  p->load = load;
-  load_radii(t, age, &p->position, p->radius);
-  p->sigma[GD_PINION] = load * unit_stress(t, GD_PINION, age);
-  p->sigma[GD_GEAR] = load * unit_stress(t, GD_GEAR, age);
-  return 1;
+  return obs->pair_load[j] > 0.0 ? obs->pair_load[j] : 0.0;
 }
 
 int gd_root_track_pairs_obs(const gd_root_track *t, const gd_model_obs *obs,
@@ -217,10 +211,17 @@ int gd_root_track_pairs_obs(const gd_root_track *t, const gd_model_obs *obs,
   int n = 0;
   double total = 0.0;
   for (int j = 0; j < obs->n_pair_loads && n < GD_ROOT_TRACK_MAX_PAIRS; ++j) {
-    if (obs_pair(t, obs, j, &out[n])) {
-      total += out[n].load;
-      ++n;
+    const double load = obs_pair_load(t, obs, j);
+    if (load < 0.0) {
+      continue;
     }
+    gd_root_pair_load *p = &out[n++];
+    p->age = obs->pair_age[j];
+    p->load = load;
+    load_radii(t, p->age, &p->position, p->radius);
+    p->sigma[GD_PINION] = load * unit_stress(t, GD_PINION, p->age);
+    p->sigma[GD_GEAR] = load * unit_stress(t, GD_GEAR, p->age);
+    total += load;
   }
   for (int k = 0; k < n; ++k) {
     out[k].share = total > 0.0 ? out[k].load / total : 0.0;
@@ -237,10 +238,10 @@ void gd_root_track_observe(const gd_root_track *t, const gd_model_obs *obs, doub
   }
   double s1 = 0.0, s2 = 0.0;
   for (int j = 0; j < obs->n_pair_loads; ++j) {
-    gd_root_pair_load p;
-    if (obs_pair(t, obs, j, &p)) {
-      s1 = gd_fmax(s1, p.sigma[GD_PINION]);
-      s2 = gd_fmax(s2, p.sigma[GD_GEAR]);
+    const double load = obs_pair_load(t, obs, j);
+    if (load > 0.0) { /* the max only: no radii */
+      s1 = gd_fmax(s1, load * unit_stress(t, GD_PINION, obs->pair_age[j]));
+      s2 = gd_fmax(s2, load * unit_stress(t, GD_GEAR, obs->pair_age[j]));
     }
   }
   *sigma_pinion = s1;

@@ -387,13 +387,13 @@ void gd_model_begin_segment(gd_model *m, double t, const double *y) {
 
 int gd_model_contact_mismatch(const gd_model *m, double t, const double *y, double tol,
                               double tol_per_rate, double *x) {
+  if (m->pairs != NULL) {
+    return gd_pairs_mismatch(m, t, y, tol, tol_per_rate, x);
+  }
   gd_kin q;
   model_kinematics(m, t, y, &q);
   *x = q.x;
   tol += tol_per_rate * fabs(q.xdot);
-  if (m->pairs != NULL) {
-    return gd_pairs_mismatch(m, t, y, tol);
-  }
   switch (m->contact) {
   case GD_CONTACT_FLANK:
     return q.x < -tol;

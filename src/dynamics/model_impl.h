@@ -207,7 +207,11 @@ void gd_pairs_sync(gd_model *m, double t, const double *y);
 gd_ode_system gd_pairs_system(gd_model *m);
 void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs *obs);
 gd_contact gd_pairs_contact(const gd_model *m);
-int gd_pairs_mismatch(const gd_model *m, double t, const double *y, double tol);
+/* gd_model_contact_mismatch of the per-pair form (one kinematics evaluation): every pair's
+ * mode against its own deflection, tolerance tol + tol_per_rate |x'|; *x the mesh
+ * deflection. */
+int gd_pairs_mismatch(const gd_model *m, double t, const double *y, double tol,
+                      double tol_per_rate, double *x);
 
 /* Mesh force of one contact branch (the force law of eq. 3), N. Pure function. */
 static inline double gd_model_force_law(gd_contact contact, double k, double c, double x,

@@ -542,10 +542,13 @@ size_t gd_model_observe_pairs(const gd_model *m, double t, const double *y, gd_p
   return k;
 }
 
-int gd_pairs_mismatch(const gd_model *m, double t, const double *y, double tol) {
+int gd_pairs_mismatch(const gd_model *m, double t, const double *y, double tol,
+                      double tol_per_rate, double *x) {
   const gd_pairs *pp = m->pairs;
   gd_pkin q;
   pairs_kin_light(m, t, y, &q);
+  *x = q.x;
+  tol += tol_per_rate * fabs(q.xdot);
   double g[2 * GD_MODEL_MAX_SLOTS];
   pairs_g(m, &q, g);
   for (int j = 0; j < 2 * pp->n; ++j) {

@@ -857,6 +857,17 @@ static void pe_pairs_ld(const pe_state *st, size_t s, double d, int slot0, int n
 }
 
 /* The pairs of ages a0 + j with one segment lookup (they share frac(a0)). */
+/* Per-slot values of the pairs of ages p + j, j < n, at wrapped phase p in segment s
+ * (offset d): from the slot tables tab (kapc: κ_j, sigc: σ_j), 0 out of contact. */
+static inline void pe_slot_values(const pe_state *st, const double *tab, size_t s, double d,
+                                  double p, int n, double *out) {
+  const int ns = st->n_slot;
+  const double *c = tab + s * (size_t)ns * GD_CUBIC_N;
+  for (int j = 0; j < n; ++j) {
+    out[j] = j < ns && p + (double)j < st->eps ? gd_cubic_eval(c + j * GD_CUBIC_N, d) : 0.0;
+  }
+}
+
 static void pe_pairs_eval(const void *state, double a0, int n, const double *u, double *kappa,
                           double *force) {
   const pe_state *st = state;
@@ -867,11 +878,7 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
   if (a0 >= 0.0 && a0 < 1.0) { /* the usual case: a wrapped phase, slot j = pair j */
     s = pe_segment(st, a0);
     d = a0 - st->node_p[s];
-    const double *kap = st->kapc + s * (size_t)ns * GD_CUBIC_N;
-    for (int j = 0; j < n; ++j) {
-      kappa[j] = j < ns && a0 + (double)j < st->eps ? gd_cubic_eval(kap + j * GD_CUBIC_N, d)
-                                                     : 0.0;
-    }
+    pe_slot_values(st, st->kapc, s, d, a0, n, kappa);
   } else {
     double j0 = floor(a0), p = a0 - j0;
     if (!(p < 1.0)) { /* rounding of a tiny negative a0 */
@@ -925,12 +932,7 @@ static double pe_mesh_eval(const void *state, double p, double x, double *force,
   }
   if (kappa != NULL) {
     /* the weights of gd_stiffness_pair_weights: the load shares with relief, else κ_j */
-    const int ns = st->n_slot;
-    const double *kap = (st->relief != NULL ? st->sigc : st->kapc) + s * (size_t)ns * GD_CUBIC_N;
-    for (int j = 0; j < n; ++j) {
-      kappa[j] = j < ns && p + (double)j < st->eps ? gd_cubic_eval(kap + j * GD_CUBIC_N, d)
-                                                    : 0.0;
-    }
+    pe_slot_values(st, st->relief != NULL ? st->sigc : st->kapc, s, d, p, n, kappa);
   }
   return k;
 }
@@ -938,13 +940,8 @@ static double pe_mesh_eval(const void *state, double p, double x, double *force,
 /* Load shares σ_j of the pairs of ages w + j at wrapped phase w (0 out of contact). */
 static void pe_pair_shares(const void *state, double w, int n, double *share) {
   const pe_state *st = state;
-  const int ns = st->n_slot;
   const size_t s = pe_segment(st, w);
-  const double d = w - st->node_p[s];
-  const double *sig = st->sigc + s * (size_t)ns * GD_CUBIC_N;
-  for (int j = 0; j < n; ++j) {
-    share[j] = j < ns && w + (double)j < st->eps ? gd_cubic_eval(sig + j * GD_CUBIC_N, d) : 0.0;
-  }
+  pe_slot_values(st, st->sigc, s, w - st->node_p[s], w, n, share);
 }
 
 const gd_stiffness_type gd_stiffness_type_potential_energy = {

@@ -123,17 +123,23 @@ void gd_stiffness_pairs_eval_generic(const gd_stiffness *s, double age0, int n, 
   }
 }
 
+/* The load-share weights of the pairs of ages w + j, j < n, before normalisation: the load
+ * sharing's shares with relief, else the pair stiffnesses (−1: the model has no pairs). */
+static void raw_pair_weights(const gd_stiffness *s, double w, int n, double *weight) {
+  if (s->has_relief && s->type->pair_shares != NULL) {
+    s->type->pair_shares(s->state, w, n, weight);
+  } else {
+    gd_stiffness_pairs_eval(s, w, n, NULL, weight, NULL);
+  }
+}
+
 int gd_stiffness_pair_weights(const gd_stiffness *s, double w, double eps, int max,
                               double *weight, double *total) {
   int n = 0;
   while (n < max && w + (double)n < eps) {
     ++n;
   }
-  if (s->has_relief && s->type->pair_shares != NULL) {
-    s->type->pair_shares(s->state, w, n, weight);
-  } else {
-    gd_stiffness_pairs_eval(s, w, n, NULL, weight, NULL);
-  }
+  raw_pair_weights(s, w, n, weight);
   *total = 0.0;
   for (int j = 0; j < n; ++j) {
     if (weight[j] < 0.0) {
@@ -169,11 +175,7 @@ double gd_stiffness_mesh_eval_generic(const gd_stiffness *s, double p, double x,
     *force = gd_stiffness_load_force(s, p, x);
   }
   if (kappa != NULL) {
-    if (s->has_relief && s->type->pair_shares != NULL) { /* gd_stiffness_pair_weights' rule */
-      s->type->pair_shares(s->state, p, n, kappa);
-    } else {
-      gd_stiffness_pairs_eval(s, p, n, NULL, kappa, NULL);
-    }
+    raw_pair_weights(s, p, n, kappa);
   }
   return s->type->eval(s->state, p);
 }
