@@ -7,8 +7,6 @@
 
 #include "geometry/pair_impl.h"
 
-static const double GD_PI = 3.14159265358979323846;
-
 /* Pinion tooth ν passes the pitch point on the working line at age a_P (the path from the
  * start of active profile to the pitch point, in base pitches) and, after turning by its
  * thickness on the operating pitch circle s_w1 / r_w1, on the back line at back age ε − a_P,
@@ -21,12 +19,11 @@ double gd_pair_back_offset(const gd_pair *pair) {
   const double alpha = pp->pressure_angle;
   const double rb1 = g->gear[GD_PINION].base_radius;
   const double a_p = (rb1 * tan(aw) - g->sap_distance) / g->base_pitch;
-  double sw[2];
+  double sw[2]; /* generated (backlash-free) thicknesses on the operating pitch circles */
   for (int i = 0; i < 2; ++i) {
-    const double z = (double)pp->gear[i].teeth;
-    const double rw = g->gear[i].operating_pitch_radius;
-    sw[i] = rw * ((GD_PI + 4.0 * pp->gear[i].profile_shift * tan(alpha)) / z +
-                  2.0 * (gd_involute(alpha) - gd_involute(aw)));
+    const gd_gear_geom *gi = &g->gear[i];
+    sw[i] = gd_pair_thickness_at(pp->module, alpha, pp->gear[i].profile_shift, gi->pitch_radius,
+                                 gi->base_radius, gi->operating_pitch_radius);
   }
   const double pw =
       2.0 * GD_PI * g->gear[GD_PINION].operating_pitch_radius / (double)pp->gear[GD_PINION].teeth;

@@ -8,7 +8,6 @@
 
 #include "geometry/pair_impl.h"
 
-static const double GD_PI = 3.14159265358979323846;
 /** Metres → millimetres, for messages only. */
 static const double GD_MM_PER_M = 1e3;
 
@@ -58,7 +57,7 @@ static gd_status operating_angle(const gd_pair_params *p, double *alpha_w, doubl
 /* Transverse tooth thickness (arc) at radius ry on the involute (DIN 3960 eq. 3.6.x):
  *   s_y = 2 r_y (s/(2r) + inv α − inv α_y),  cos α_y = r_b / r_y,
  * with the reference thickness of a backlash-free tooth s = m (π/2 + 2 x tan α). */
-static double thickness_at(double m, double alpha, double x, double r, double rb, double ry) {
+double gd_pair_thickness_at(double m, double alpha, double x, double r, double rb, double ry) {
   const double s = m * (0.5 * GD_PI + 2.0 * x * tan(alpha));
   const double alpha_y = acos(rb / ry);
   return 2.0 * ry * (s / (2.0 * r) + gd_involute(alpha) - gd_involute(alpha_y));
@@ -130,8 +129,8 @@ gd_status gd_pair_create(const gd_pair_params *params, gd_pair **out, gd_error *
     const int mate = 1 - i;
     gi->operating_pitch_radius = gi->base_radius / cos(alpha_w);
     gi->tip_thickness = gi->tip_radius > gi->base_radius
-                            ? thickness_at(m, alpha, gp->profile_shift, gi->pitch_radius,
-                                           gi->base_radius, gi->tip_radius)
+                            ? gd_pair_thickness_at(m, alpha, gp->profile_shift, gi->pitch_radius,
+                                                   gi->base_radius, gi->tip_radius)
                             : 0.0;
     /* Start of active profile: where the mate's tip meets the line of action, at distance
      * T1T2 − √(r_a,mate² − r_b,mate²) from T_i. A negative distance is involute

@@ -23,6 +23,14 @@
  *  rounding of the tool. */
 #define GD_TIP_CLEARANCE_MIN_MODULES 0.1
 
+/** π for the geometry files. */
+static const double GD_PI = 3.14159265358979323846;
+
+/** Transverse tooth thickness (arc) at radius ry on the involute of a gear of module m,
+ *  pressure angle alpha, profile shift x, reference radius r and base radius rb, m
+ *  (DIN 3960; pair.c). */
+double gd_pair_thickness_at(double m, double alpha, double x, double r, double rb, double ry);
+
 struct gd_pair {
   gd_pair_params params;
   gd_pair_geom geom;
