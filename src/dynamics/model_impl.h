@@ -23,7 +23,6 @@ typedef struct {
 typedef struct {
   int n;                 /* slots per flank: ⌊ε_α⌋ + 1 */
   double eps;            /* ε_α */
-  double delta;          /* back-flank phase offset δ (unwrapped), mesh cycles */
   int relief;            /* 1: each pair's tip-relief gap enters its deflection (add_relief) */
   int pair_model;        /* 1 if the stiffness model resolves single pairs */
   int linear;            /* 1 if k is linear between breakpoints (window interpolation) */

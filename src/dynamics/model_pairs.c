@@ -90,7 +90,7 @@ static int count_geo(const gd_pairs *pp, double u) {
 static void add_relief(const gd_model *m, double pk, double nw, double nb, double *ew,
                        double *eb) {
   const gd_pairs *pp = m->pairs;
-  const double u = pk - nw, v = pk + pp->delta - nb;
+  const double u = pk - nw, v = pk + m->back_offset - nb;
   for (int j = 0; j < pp->n; ++j) {
     ew[j] -= gd_stiffness_pair_relief(m->stiffness, u + (double)j);
     eb[j] += gd_stiffness_pair_relief(m->stiffness, pp->eps - (v + (double)j));
@@ -107,7 +107,7 @@ static void slots_eval(const gd_model *m, double pk, double nw, double nb, int b
   const gd_pairs *pp = m->pairs;
   const int n = pp->n;
   const double u = pk - nw;             /* working age of slot 0 */
-  const double v = pk + pp->delta - nb; /* back age of slot 0 */
+  const double v = pk + m->back_offset - nb; /* back age of slot 0 */
   if (pp->pair_model) {
     gd_stiffness_pairs_eval(m->stiffness, u, n, uw, kw, fw);
     if (back) {
@@ -172,7 +172,7 @@ static inline void slot_errors(const gd_model *m, gd_pkin *q) {
     }
   } else {
     q->nw = floor(q->pk);
-    q->nb = floor(q->pk + pp->delta);
+    q->nb = floor(q->pk + m->back_offset);
     for (int j = 0; j < pp->n; ++j) {
       q->ew[j] = pair_error(pp, q->nw - (double)j, 0);
       q->eb[j] = pair_error(pp, q->nb - (double)j, 1);
@@ -224,7 +224,7 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
     have_back = seg_back; /* else kb is not read (every use is behind a loaded back bit) */
   }
   q->u = q->pk - q->nw;
-  q->v = q->pk + pp->delta - q->nb;
+  q->v = q->pk + m->back_offset - q->nb;
   double kw_sum = 0.0, kb_sum = 0.0;
   for (int j = 0; j < n; ++j) {
     kw_sum += q->kw[j];
@@ -422,7 +422,7 @@ void gd_pairs_set_window(gd_model *m) {
   const double b = model_window_phase(m, m->win_hi);
   const double mid = 0.5 * (m->win_lo + m->win_hi);
   pp->nw = floor(mid);
-  pp->nb = floor(mid + pp->delta);
+  pp->nb = floor(mid + m->back_offset);
   pp->pa = a;
   double ka_w[GD_MODEL_MAX_SLOTS], ka_b[GD_MODEL_MAX_SLOTS];
   double kb_w[GD_MODEL_MAX_SLOTS], kb_b[GD_MODEL_MAX_SLOTS];
@@ -580,7 +580,7 @@ static gd_status pairs_breakpoints(gd_model *m, gd_error *err) {
   bp[ns] = 0.0;
   bp[ns + 1] = frac(pp->eps);
   for (size_t i = 0; i < nw; ++i) {
-    bp[nw + i] = frac(pp->eps - bp[i] - pp->delta);
+    bp[nw + i] = frac(pp->eps - bp[i] - m->back_offset);
   }
   for (size_t i = 0; i < nf; ++i) {
     bp[2 * nw + i] = fb[i];
@@ -608,11 +608,9 @@ gd_status gd_pairs_create(gd_model *m, gd_error *err) {
   m->pairs = pp;
   pp->n = n;
   pp->eps = eps;
-  pp->delta = m->back_offset;
   pp->pair_model = gd_stiffness_pair_stiffness(m->stiffness, 0.5 * eps) >= 0.0;
   pp->linear = gd_stiffness_linear_between_breakpoints(m->stiffness);
   pp->relief = pp->pair_model && gd_stiffness_has_relief(m->stiffness) && !m->load_dependent;
-  const char *who[2] = {"pinion", "gear"};
   for (int i = 0; i < 2; ++i) {
     pp->z[i] = par->gear[i].teeth;
     const size_t ne = m->params.n_pitch_error[i];
@@ -624,7 +622,7 @@ gd_status gd_pairs_create(gd_model *m, gd_error *err) {
     }
     if (ne != (size_t)pp->z[i]) {
       return gd_error_set(err, GD_EINPUT,
-                          "%s.pitch_errors_um: expected one value per tooth (%ld), got %zu", who[i],
+                          "%s.pitch_errors_um: expected one value per tooth (%ld), got %zu", gd_gear_name(i),
                           pp->z[i], ne);
     }
     pp->err[i] = malloc(ne * sizeof *pp->err[i]);
@@ -633,7 +631,7 @@ gd_status gd_pairs_create(gd_model *m, gd_error *err) {
     }
     for (size_t k = 0; k < ne; ++k) {
       if (!isfinite(src[k])) {
-        return gd_error_set(err, GD_EINPUT, "%s.pitch_errors_um[%zu]: not a finite number", who[i],
+        return gd_error_set(err, GD_EINPUT, "%s.pitch_errors_um[%zu]: not a finite number", gd_gear_name(i),
                             k);
       }
       pp->err[i][k] = src[k];

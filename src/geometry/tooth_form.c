@@ -108,7 +108,7 @@ gd_status gd_tooth_form_create(const gd_pair *pair, int gear, gd_tooth_form **ou
   const gd_pair_params *p = gd_pair_get_params(pair);
   const gd_gear_params *gp = &p->gear[gear];
   const gd_gear_geom *gg = &gd_pair_get_geom(pair)->gear[gear];
-  const char *who = gear == GD_PINION ? "pinion" : "gear";
+  const char *who = gd_gear_name(gear);
   const double m = p->module;
   const double alpha = p->pressure_angle;
   const double r = gg->pitch_radius;

@@ -39,7 +39,7 @@ static void put_inputs(gd_json *b, json_t *root, const gd_config *cfg) {
               pp->center_distance > 0.0 ? gd_json_num(b, pp->center_distance * GD_OUT_MM_PER_M)
                                         : gd_json_null(b));
   for (int i = 0; i < 2; ++i) {
-    json_t *g = gd_json_set(b, in, i == GD_PINION ? "pinion" : "gear", gd_json_object(b));
+    json_t *g = gd_json_set(b, in, gd_gear_name(i), gd_json_object(b));
     put_gear_inputs(b, g, &pp->gear[i]);
     gd_json_put_flank_mods(b, g, &cfg->mods.gear[i]);
   }

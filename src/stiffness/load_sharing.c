@@ -81,7 +81,7 @@ gd_status gd_mesh_create(const gd_pair *pair, const gd_mesh_options *opt, gd_mes
       return gd_error_set(err, GD_EGEOMETRY,
                           "%s: the mate's tip reaches the root fillet: start of active profile "
                           "d = %.6g mm below the form circle d_F = %.6g mm",
-                          i == GD_PINION ? "pinion" : "gear", 2.0 * r_sap * GD_MM_PER_M,
+                          gd_gear_name(i), 2.0 * r_sap * GD_MM_PER_M,
                           2.0 * in->form_radius * GD_MM_PER_M);
     }
     m->c_body[i] = gd_tooth_body_compliance(m->form[i]);

@@ -40,8 +40,6 @@ static const double GD_MM_PER_M = 1e3; /* messages only */
  *  ("long") relief length is then one base pitch. */
 #define GD_MODS_INTEGER_EPS_TOL 1e-12
 
-static const char *const gear_key[2] = {"pinion", "gear"};
-
 double gd_tip_relief_amount(double amount, double length, gd_relief_shape shape,
                             double distance_from_tip) {
   if (!(amount > 0.0) || !(length > 0.0) || !(distance_from_tip < length)) {
@@ -74,7 +72,7 @@ gd_status gd_mesh_set_mods(gd_mesh *mesh, const gd_mesh_mods *mods, gd_error *er
   }
   for (int i = 0; mods != NULL && i < 2; ++i) {
     const gd_flank_mods *in = &mods->gear[i];
-    const char *who = gear_key[i];
+    const char *who = gd_gear_name(i);
     if (!(isfinite(in->tip_relief) && in->tip_relief >= 0.0)) {
       return gd_error_set(err, GD_EINPUT, "%s.tip_relief_um: expected a number >= 0, got %g",
                           who, in->tip_relief * GD_UM_PER_M);

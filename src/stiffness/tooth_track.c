@@ -70,7 +70,7 @@ gd_status gd_mesh_track_pair(const gd_mesh *mesh, long cycle, const double *s, s
         st = gd_root_section_stress(&sec[g], o->radius[g], o->load, &o->root_stress[g], err);
         if (st != GD_OK) {
           gd_error_prefix(err, "%s root stress at engagement position %.9g: ",
-                          g == GD_PINION ? "pinion" : "gear", si);
+                          gd_gear_name(g), si);
           return st;
         }
       }

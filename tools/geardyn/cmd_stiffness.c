@@ -435,7 +435,7 @@ static void print_summary(const cli_case *c, const tooth_data *t, const char *ou
         best = t->track[i].root_stress[g] > t->track[best].root_stress[g] ? i : best;
       }
       printf("  max root stress, %-6s    %.6g MPa at engagement position %.4g mesh cycles\n",
-             g == GD_PINION ? "pinion" : "gear", t->track[best].root_stress[g] * CLI_PA_TO_MPA,
+             gd_gear_name(g), t->track[best].root_stress[g] * CLI_PA_TO_MPA,
              t->track[best].position);
     }
     if (t->rev != NULL) {
