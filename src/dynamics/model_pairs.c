@@ -101,7 +101,7 @@ static void add_relief(const gd_model *m, double pk, double nw, double nb, doubl
  * if `back` (kb is then left alone). A pair-resolving model serves all slots of a flank
  * with one table lookup (their ages share the fractional part). uw, ub (NULL: not needed):
  * the slots' deflections, for the elastic forces fw, fb of a load-dependent model. */
-static void slots_eval(const gd_model *m, double pk, double nw, double nb, int back,
+static inline void slots_eval(const gd_model *m, double pk, double nw, double nb, int back,
                        const double *uw, const double *ub, double *kw, double *kb, double *fw,
                        double *fb) {
   const gd_pairs *pp = m->pairs;
@@ -147,13 +147,16 @@ static void slots_eval(const gd_model *m, double pk, double nw, double nb, int b
   }
 }
 
-/* Everything the force law needs at one instant. */
+/* Everything the force law needs at one instant. ew, eb: the slots' errors, pointing into the
+ * segment cache (no copy per call) or into ew_buf, eb_buf (outside a segment, or with relief
+ * gaps added). kw_sum, kb_sum only where asked (the constant damping law, the observers). */
 typedef struct {
   double phase, pk, te, x, xdot;
   double nw, nb;
   double u, v; /* ages of working and back slot 0 */
   double kw[GD_MODEL_MAX_SLOTS], kb[GD_MODEL_MAX_SLOTS];
-  double ew[GD_MODEL_MAX_SLOTS], eb[GD_MODEL_MAX_SLOTS];
+  const double *ew, *eb;
+  double ew_buf[GD_MODEL_MAX_SLOTS], eb_buf[GD_MODEL_MAX_SLOTS];
   double kw_sum, kb_sum;
   /* load-dependent model: elastic force of each slot at its deflection (0 if not asked) */
   double fw_el[GD_MODEL_MAX_SLOTS], fb_el[GD_MODEL_MAX_SLOTS];
@@ -161,25 +164,33 @@ typedef struct {
 
 /* Slot bases nw, nb and the slots' errors at q->pk: from the segment (gd_pairs_set_window)
  * or, outside one, from the phase; plus the relief gaps. */
-static inline void slot_errors(const gd_model *m, gd_pkin *q) {
+static inline void slot_errors(const gd_model *m, gd_pkin *restrict q) {
   const gd_pairs *pp = m->pairs;
+  const int n = pp->n;
   if (pp->seg) {
     q->nw = pp->nw;
     q->nb = pp->nb;
-    for (int j = 0; j < pp->n; ++j) {
-      q->ew[j] = pp->e_w[j];
-      q->eb[j] = pp->e_b[j];
+    if (!pp->relief) {
+      q->ew = pp->e_w;
+      q->eb = pp->e_b;
+      return;
+    }
+    for (int j = 0; j < n; ++j) {
+      q->ew_buf[j] = pp->e_w[j];
+      q->eb_buf[j] = pp->e_b[j];
     }
   } else {
     q->nw = floor(q->pk);
     q->nb = floor(q->pk + m->back_offset);
-    for (int j = 0; j < pp->n; ++j) {
-      q->ew[j] = pair_error(pp, q->nw - (double)j, 0);
-      q->eb[j] = pair_error(pp, q->nb - (double)j, 1);
+    for (int j = 0; j < n; ++j) {
+      q->ew_buf[j] = pair_error(pp, q->nw - (double)j, 0);
+      q->eb_buf[j] = pair_error(pp, q->nb - (double)j, 1);
     }
   }
+  q->ew = q->ew_buf;
+  q->eb = q->eb_buf;
   if (pp->relief) {
-    add_relief(m, q->pk, q->nw, q->nb, q->ew, q->eb);
+    add_relief(m, q->pk, q->nw, q->nb, q->ew_buf, q->eb_buf);
   }
 }
 
@@ -189,14 +200,18 @@ static inline void slot_errors(const gd_model *m, gd_pkin *q) {
  * observer everything. */
 enum { GD_PKIN_RHS = 0, GD_PKIN_OBS = 1, GD_PKIN_ALL = 2 };
 
-static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd_pkin *q) {
+static void pairs_kin(const gd_model *m, double t, const double *y, int what,
+                      gd_pkin *restrict q) {
   const gd_pairs *pp = m->pairs;
   const int n = pp->n;
   const int all = what == GD_PKIN_ALL, all_w = what != GD_PKIN_RHS;
-  const int back = all || pp->on_b != 0;
+  const unsigned on_w = pp->on_w, on_b = pp->on_b;
+  const int back = all || on_b != 0;
   gd_model_common_kin(m, t, y, &q->phase, &q->te, &q->x, &q->xdot);
   q->pk = model_window_phase(m, q->phase);
   slot_errors(m, q);
+  const double x = q->x;
+  const double *ew = q->ew, *eb = q->eb;
   int have_back = 1; /* kb holds the back slots */
   if (pp->seg && pp->linear) {
     const double dp = q->pk - pp->pa;
@@ -212,11 +227,13 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
     double uw[GD_MODEL_MAX_SLOTS], ub[GD_MODEL_MAX_SLOTS];
     const int ld = m->load_dependent;
     if (ld) {
+      const unsigned mw = all_w ? ~0u : on_w, mb = all ? ~0u : on_b;
       for (int j = 0; j < n; ++j) {
-        uw[j] = all_w || (pp->on_w & (1u << j)) ? q->x + q->ew[j] : 0.0;
+        uw[j] = (mw >> j) & 1u ? x + ew[j] : 0.0;
       }
+      const double jn = m->backlash;
       for (int j = 0; seg_back && j < n; ++j) {
-        ub[j] = all || (pp->on_b & (1u << j)) ? -(q->x + m->backlash + q->eb[j]) : 0.0;
+        ub[j] = (mb >> j) & 1u ? -(x + jn + eb[j]) : 0.0;
       }
     }
     slots_eval(m, q->pk, q->nw, q->nb, seg_back, ld ? uw : NULL, ld ? ub : NULL, q->kw, q->kb,
@@ -225,6 +242,12 @@ static void pairs_kin(const gd_model *m, double t, const double *y, int what, gd
   }
   q->u = q->pk - q->nw;
   q->v = q->pk + m->back_offset - q->nb;
+  /* the flank sums: only the constant damping law (pair_c) and the observers read them */
+  if (what == GD_PKIN_RHS && m->proportional) {
+    q->kw_sum = NAN;
+    q->kb_sum = NAN;
+    return;
+  }
   double kw_sum = 0.0, kb_sum = 0.0;
   for (int j = 0; j < n; ++j) {
     kw_sum += q->kw[j];
@@ -255,44 +278,55 @@ static inline double back_elastic(const gd_model *m, const gd_pkin *q, int j, do
   return m->load_dependent ? q->fb_el[j] : q->kb[j] * dj;
 }
 
-/* Pair loads: fw, fb the pairs' forces F_j (0 where a pair is unloaded); for friction the
- * working pairs' pushes w and the back pairs' compressive loads b (−F_j), N, 0 where a pair
- * is unloaded or pulled (damping); any_w, any_b: some pair of that flank pushes. */
+/* Pair loads: fw, fb the pairs' forces F_j (0 where a pair is unloaded), N; any_w, any_b:
+ * some pair of that flank presses (a working F_j > 0, a back F_j < 0), i.e. friction acts.
+ * A working pair's friction load is F_j where F_j > 0 (gd_friction_eval_loads skips the
+ * others: an unloaded or pulled pair, damping, has no friction), a back pair's −F_j. */
 typedef struct {
   double fw[GD_MODEL_MAX_SLOTS], fb[GD_MODEL_MAX_SLOTS];
-  double w[GD_MODEL_MAX_SLOTS], b[GD_MODEL_MAX_SLOTS];
   int any_w, any_b;
 } gd_pair_loads;
 
 /* Mesh force Σ F_j with the current modes; load (may be NULL): the pair loads, for
- * friction. */
-static double pairs_force(const gd_model *m, const gd_pkin *q, gd_pair_loads *load) {
+ * friction. The inputs are read into locals once (the stores to load may not alias them). */
+static inline double pairs_force(const gd_model *m, const gd_pkin *restrict q,
+                                 gd_pair_loads *restrict load) {
   const gd_pairs *pp = m->pairs;
+  const int n = pp->n;
+  const unsigned on_w = pp->on_w, on_b = pp->on_b;
+  const double x = q->x, xdot = q->xdot;
   double fw = 0.0, fb = 0.0;
-  if (load != NULL) {
-    load->any_w = 0;
-    load->any_b = 0;
-  }
-  for (int j = 0; j < pp->n; ++j) {
-    const unsigned bit = 1u << j;
-    double fj = 0.0, fbj = 0.0;
-    if ((pp->on_w & bit) && q->kw[j] > 0.0) {
-      fj = work_elastic(m, q, j, q->x + q->ew[j]) + pair_c(m, q->kw[j], q->kw_sum) * q->xdot;
+  int any_w = 0, any_b = 0;
+  for (int j = 0; j < n; ++j) {
+    double fj = 0.0;
+    if (((on_w >> j) & 1u) && q->kw[j] > 0.0) {
+      fj = work_elastic(m, q, j, x + q->ew[j]) + pair_c(m, q->kw[j], q->kw_sum) * xdot;
       fw += fj;
-    }
-    if ((pp->on_b & bit) && q->kb[j] > 0.0) {
-      fbj = -back_elastic(m, q, j, -(q->x + m->backlash + q->eb[j])) +
-            pair_c(m, q->kb[j], q->kb_sum) * q->xdot;
-      fb += fbj;
+      any_w |= fj > 0.0;
     }
     if (load != NULL) {
       load->fw[j] = fj;
-      load->fb[j] = fbj;
-      load->w[j] = fj > 0.0 ? fj : 0.0;
-      load->b[j] = fbj < 0.0 ? -fbj : 0.0;
-      load->any_w |= fj > 0.0;
-      load->any_b |= fbj < 0.0;
     }
+  }
+  if (on_b != 0) {
+    const double jn = m->backlash;
+    for (int j = 0; j < n; ++j) {
+      double fbj = 0.0;
+      if (((on_b >> j) & 1u) && q->kb[j] > 0.0) {
+        fbj = -back_elastic(m, q, j, -(x + jn + q->eb[j])) + pair_c(m, q->kb[j], q->kb_sum) * xdot;
+        fb += fbj;
+        any_b |= fbj < 0.0;
+      }
+      if (load != NULL) {
+        load->fb[j] = fbj;
+      }
+    }
+  } else if (load != NULL) {
+    memset(load->fb, 0, sizeof load->fb);
+  }
+  if (load != NULL) {
+    load->any_w = any_w;
+    load->any_b = any_b;
   }
   return fw + fb;
 }
@@ -310,7 +344,7 @@ static inline void pairs_friction(const gd_model *m, const gd_pkin *q, const gd_
   fr->power = 0.0;
   fr->pairs = 0;
   if (load->any_w) {
-    gd_friction_eval_loads(m->friction, q->pk, m->speed, load->w, pp->n, fr);
+    gd_friction_eval_loads(m->friction, q->pk, m->speed, load->fw, pp->n, fr);
   }
   if (load->any_b) {
     const double a0 = pp->eps - q->v;
@@ -319,7 +353,7 @@ static inline void pairs_friction(const gd_model *m, const gd_pkin *q, const gd_
     for (int j = 0; j < pp->n; ++j) {
       const int i = (int)n0 - j;
       if (i >= 0) {
-        lm[i] = load->b[j];
+        lm[i] = -load->fb[j]; /* compressive load; <= 0 (unloaded, pulled): skipped */
       }
     }
     gd_friction_eval_result fb;
@@ -482,7 +516,7 @@ void gd_pairs_observe(const gd_model *m, double t, const double *y, gd_model_obs
   obs->n_pair_loads = m->pairs->n;
   for (int j = 0; j < m->pairs->n; ++j) {
     obs->pair_age[j] = q.u + (double)j;
-    obs->pair_load[j] = load.w[j];
+    obs->pair_load[j] = load.fw[j] > 0.0 ? load.fw[j] : 0.0;
   }
   if (m->load_dependent) {
     /* the secant stiffness of every working pair at its current deflection */
