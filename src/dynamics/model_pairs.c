@@ -200,8 +200,10 @@ static inline void slot_errors(const gd_model *m, gd_pkin *restrict q) {
  * observer everything. */
 enum { GD_PKIN_RHS = 0, GD_PKIN_OBS = 1, GD_PKIN_ALL = 2 };
 
-static void pairs_kin(const gd_model *m, double t, const double *y, int what,
-                      gd_pkin *restrict q) {
+/* Inline (always): each caller's `what` is a constant, so the rhs copy keeps only its path. */
+static inline __attribute__((always_inline)) void pairs_kin(const gd_model *m, double t,
+                                                          const double *y, int what,
+                                                          gd_pkin *restrict q) {
   const gd_pairs *pp = m->pairs;
   const int n = pp->n;
   const int all = what == GD_PKIN_ALL, all_w = what != GD_PKIN_RHS;
