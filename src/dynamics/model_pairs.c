@@ -585,11 +585,13 @@ int gd_pairs_mismatch(const gd_model *m, double t, const double *y, double tol,
   pairs_kin_light(m, t, y, &q);
   *x = q.x;
   tol += tol_per_rate * fabs(q.xdot);
-  double g[2 * GD_MODEL_MAX_SLOTS];
-  pairs_g(m, &q, g);
-  for (int j = 0; j < 2 * pp->n; ++j) {
-    const int on = j < pp->n ? (int)((pp->on_w >> j) & 1u) : (int)((pp->on_b >> (j - pp->n)) & 1u);
-    if ((on && g[j] < -tol) || (!on && g[j] > tol)) {
+  const int n = pp->n;
+  const unsigned on_w = pp->on_w, on_b = pp->on_b;
+  const double x0 = q.x, jn = m->backlash;
+  for (int j = 0; j < n; ++j) { /* the deflections of pairs_g */
+    const double gw = x0 + q.ew[j], gb = -(x0 + jn + q.eb[j]);
+    const int ow = (int)((on_w >> j) & 1u), ob = (int)((on_b >> j) & 1u);
+    if ((ow && gw < -tol) || (!ow && gw > tol) || (ob && gb < -tol) || (!ob && gb > tol)) {
       return 1;
     }
   }
