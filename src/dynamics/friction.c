@@ -4,6 +4,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h> /* sqrt_positive */
+#endif
 
 #include "core/sort.h"
 #include "dynamics/friction_impl.h"
@@ -124,8 +127,6 @@ static int pair_weights(const gd_friction *f, double w, double *weight, double *
                                    total);
 }
 
-static double sign_of(double v) { return (v > 0.0) - (v < 0.0); }
-
 gd_status gd_friction_set_speed(gd_friction *f, double pinion_speed, double max_pair_load) {
   if (f == NULL || !(pinion_speed > 0.0) || !(max_pair_load > 0.0)) {
     return GD_EINVAL;
@@ -158,7 +159,15 @@ gd_status gd_friction_set_speed(gd_friction *f, double pinion_speed, double max_
     const double ph_per_q = sqrt(path->pressure_coeff / c.eff_radius); /* Ph = q · this */
     for (int k = 0; k <= GD_FRICTION_TAB_Q; ++k) {
       c.pressure = (double)k * f->tab_dq * ph_per_q;
-      f->tab[i][k] = f->type->coefficient(&f->law, &c);
+      const double mu = f->type->coefficient(&f->law, &c);
+      double *row = f->tab + (size_t)i * GD_FRICTION_TAB_ROW;
+      row[2 * k] = mu; /* near corners of cell row i */
+      if (i > 0) {     /* far corners of cell row i − 1 */
+        row[2 * k + 1 - GD_FRICTION_TAB_ROW] = mu;
+      }
+      if (i == 2 * GD_FRICTION_TAB_S) { /* the padding: the last node once more */
+        row[2 * k + 1] = mu;
+      }
     }
   }
   f->tab_speed = pinion_speed;
@@ -168,37 +177,32 @@ gd_status gd_friction_set_speed(gd_friction *f, double pinion_speed, double max_
   return GD_OK;
 }
 
-/* µ from the table at position s (m from T1) and q = √(pair load) (<= tab_q_max): bilinear.
- * Inline and without libm calls (fmin/fmax are calls without -ffinite-math-only): this runs
- * for every pair at every right-hand side. */
+/* µ from the table at position s (m from T1, >= s_start) and q = √(pair load)
+ * (<= tab_q_max): bilinear. Inline and without libm calls (fmin/fmax are calls without
+ * -ffinite-math-only): this runs for every pair at every right-hand side. The node
+ * coordinate x is clamped to its half of the table as before; after the pitch point
+ * s − s_pitch > 0 makes x > GD_FRICTION_TAB_S, so that half needs no lower clamp. x on the
+ * last node of its half reads the next cell with weight 0 (see gd_friction.tab), and the q
+ * cell is clamped through y (the same k as clamping (long)y). */
 static inline double table_mu(const gd_friction *f, double s, double q) {
-  const gd_contact_path *path = &f->path;
   double x;
-  int lo, hi;
-  if (s <= path->s_pitch) {
-    x = (s - path->s_start) * f->tab_inv_ds[0];
-    lo = 0;
-    hi = GD_FRICTION_TAB_S;
+  if (s <= f->path.s_pitch) {
+    x = (s - f->path.s_start) * f->tab_inv_ds[0];
+    x = x < 0.0 ? 0.0 : x; /* the forms of maxsd/minsd */
+    x = x > (double)GD_FRICTION_TAB_S ? (double)GD_FRICTION_TAB_S : x;
   } else {
-    x = (double)GD_FRICTION_TAB_S + (s - path->s_pitch) * f->tab_inv_ds[1];
-    lo = GD_FRICTION_TAB_S;
-    hi = 2 * GD_FRICTION_TAB_S;
+    x = (double)GD_FRICTION_TAB_S + (s - f->path.s_pitch) * f->tab_inv_ds[1];
+    x = x > (double)(2 * GD_FRICTION_TAB_S) ? (double)(2 * GD_FRICTION_TAB_S) : x;
   }
-  x = x < (double)lo ? (double)lo : (x > (double)hi ? (double)hi : x);
-  int i = (int)x;
-  if (i >= hi) {
-    i = hi - 1;
-  }
+  const long i = (long)x;
   const double u = x - (double)i;
   const double y = q * f->tab_inv_dq;
-  int k = (int)y;
-  if (k >= GD_FRICTION_TAB_Q) {
-    k = GD_FRICTION_TAB_Q - 1;
-  }
+  const long k = (long)(y < (double)(GD_FRICTION_TAB_Q - 1) ? y : (double)(GD_FRICTION_TAB_Q - 1));
   const double v = y - (double)k;
-  const double *r0 = f->tab[i], *r1 = f->tab[i + 1];
-  return f->tab_scale * ((1.0 - u) * ((1.0 - v) * r0[k] + v * r0[k + 1]) +
-                         u * ((1.0 - v) * r1[k] + v * r1[k + 1]));
+  /* corners: c[0] = µ(i, k), c[1] = µ(i + 1, k), c[2] = µ(i, k + 1), c[3] = µ(i + 1, k + 1) */
+  const double *c = f->tab + i * GD_FRICTION_TAB_ROW + 2 * k;
+  return f->tab_scale *
+         ((1.0 - u) * ((1.0 - v) * c[0] + v * c[2]) + u * ((1.0 - v) * c[1] + v * c[3]));
 }
 
 /* µ for a contact: bilinear in the table when it serves (same speed, pressure in range),
@@ -214,8 +218,9 @@ static double friction_mu(const gd_friction *f, double pinion_speed, const gd_co
 /* Adds the friction force ff of a pair at radii rho1, rho2 with µ = mu to out. */
 static inline void add_force(double mu, double load, double rho1, double rho2, double sliding,
                              gd_friction_eval_result *out) {
-  const double ff = mu * load * sign_of(sliding); /* friction force on the pinion's flank
-                                                     opposes u1 − u2 */
+  /* sgn(u1 − u2) as a double without the int round trip: ±1, and 0 for ±0 and NaN */
+  const double sign = fabs(sliding) > 0.0 ? copysign(1.0, sliding) : 0.0;
+  const double ff = mu * load * sign; /* friction force on the pinion's flank opposes u1 − u2 */
   out->moment1 += ff * rho1;
   out->moment2 += ff * rho2;
   out->power += mu * load * fabs(sliding);
@@ -256,23 +261,83 @@ static __attribute__((noinline)) void add_pair_untabulated(const gd_friction *f,
   add_force(mu, load, rho1, rho2, sliding, out);
 }
 
-/* Adds the friction of pair j (age w + j) carrying `load` N to out. */
-static inline void add_pair(const gd_friction *f, double w, int j, double pinion_speed,
-                            double load, gd_friction_eval_result *out) {
+/* Loop invariants of a sum over the pairs, read once per call. */
+typedef struct {
+  double s_start, base_pitch, line_length; /* m */
+  double contact_ratio;                    /* ε_α */
+  double w2;    /* rad/s: Ω2 = Ω1 r_b1 / r_b2, the product gd_contact_kinematics rounds */
+  double q_max; /* √N: √ of the largest pair load in the table */
+} pair_sum;
+
+static inline pair_sum pair_sum_init(const gd_friction *f, double pinion_speed) {
   const gd_contact_path *path = &f->path;
-  const double s = path->s_start + (w + (double)j) * path->base_pitch;
-  if (!(f->tab_speed == pinion_speed && load > 0.0)) {
+  const pair_sum c = {path->s_start,   path->base_pitch,
+                      path->line_length, path->contact_ratio,
+                      pinion_speed * path->speed_ratio, f->tab_q_max};
+  return c;
+}
+
+/* √ of a pair load known to be > 0 N. sqrt() keeps a branch to the libm call that would set
+ * errno for a negative argument (GCC 12 does not use the guard), and that call makes the
+ * loop over the pairs save and restore registers; the SSE2 instruction is the same
+ * correctly rounded square root. */
+static inline double sqrt_positive(double x) {
+#if defined(__SSE2__)
+  const __m128d v = _mm_set_sd(x);
+  return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
+#else
+  return sqrt(x);
+#endif
+}
+
+/* Adds the friction of a loaded pair at s (m from T1) carrying load N with µ = mu: the radii
+ * and the sliding velocity computed as gd_contact_kinematics does (same roundings); w2 =
+ * Ω2 = pinion_speed · r_b1 / r_b2, rad/s. */
+static inline void add_pair_mu(double line_length, double w2, double s, double pinion_speed,
+                               double load, double mu, gd_friction_eval_result *out) {
+  const double rho2 = line_length - s;
+  const double sliding = pinion_speed * s - w2 * rho2;
+  add_force(mu, load, s, rho2, sliding, out);
+}
+
+/* Adds the friction of the pair of age `age` (cycles since it entered) carrying `load` N to
+ * out; tab: f->tab_speed == pinion_speed. With the table only the radii, the sliding
+ * velocity and √F_j; the law above the table's load; add_pair_untabulated otherwise. */
+static inline void add_pair(const gd_friction *f, const pair_sum *c, int tab, double age,
+                            double pinion_speed, double load, gd_friction_eval_result *out) {
+  const double s = c->s_start + age * c->base_pitch;
+  if (!(tab && load > 0.0)) {
     add_pair_untabulated(f, s, pinion_speed, load, out);
     return;
   }
-  /* the tabulated law: only the radii and the sliding velocity (computed as
-   * gd_contact_kinematics does, same roundings) and √F_j */
-  const double rho1 = s;
-  const double rho2 = path->line_length - s;
-  const double sliding = pinion_speed * rho1 - pinion_speed * path->speed_ratio * rho2;
-  const double q = sqrt(load);
-  const double mu = q <= f->tab_q_max ? table_mu(f, s, q) : law_mu(f, s, pinion_speed, load);
-  add_force(mu, load, rho1, rho2, sliding, out);
+  const double q = sqrt_positive(load);
+  const double mu = q <= c->q_max ? table_mu(f, s, q) : law_mu(f, s, pinion_speed, load);
+  add_pair_mu(c->line_length, c->w2, s, pinion_speed, load, mu, out);
+}
+
+/* gd_friction_eval_loads from pair j on, the pairs before it summed to (m1, m2, power,
+ * pairs): out of line, for what the loop of gd_friction_eval_loads leaves to it (no table at
+ * this speed, a pair load above the table), so that the loop makes no call. The sums and
+ * scalars in registers (no struct through memory) let it be a tail call. */
+static __attribute__((noinline)) void eval_loads_from(const gd_friction *f, double w,
+                                                      double pinion_speed, const double *load,
+                                                      int n, int j, double m1, double m2,
+                                                      double power, int pairs,
+                                                      gd_friction_eval_result *out) {
+  const pair_sum c = pair_sum_init(f, pinion_speed);
+  const int tab = f->tab_speed == pinion_speed;
+  gd_friction_eval_result sum = {m1, m2, power, pairs};
+  for (; j < n && j < GD_FRICTION_MAX_PAIRS; ++j) {
+    const double age = w + (double)j;
+    if (age >= c.contact_ratio) {
+      break;
+    }
+    if (load[j] > 0.0) {
+      add_pair(f, &c, tab, age, pinion_speed, load[j], &sum);
+      sum.pairs++;
+    }
+  }
+  *out = sum;
 }
 
 /* gd_friction_eval at wrapped phase w with the pairs' weights given (n pairs, Σ = total). */
@@ -287,9 +352,11 @@ static inline void eval_weighted(const gd_friction *f, double w, double pinion_s
     return;
   }
   const double per_weight = mesh_force / total;
+  const pair_sum c = pair_sum_init(f, pinion_speed);
+  const int tab = f->tab_speed == pinion_speed;
   gd_friction_eval_result sum = {0.0, 0.0, 0.0, n}; /* local: see gd_friction_eval_loads */
   for (int j = 0; j < n; ++j) {
-    add_pair(f, w, j, pinion_speed, weight[j] * per_weight, &sum);
+    add_pair(f, &c, tab, w + (double)j, pinion_speed, weight[j] * per_weight, &sum);
   }
   *out = sum;
 }
@@ -324,22 +391,67 @@ void gd_friction_eval_kappa(const gd_friction *f, double phase, double pinion_sp
   eval_weighted(f, w, pinion_speed, mesh_force, weight, n, total, out);
 }
 
-void gd_friction_eval_loads(const gd_friction *f, double phase, double pinion_speed,
-                            const double *load, int n, gd_friction_eval_result *out) {
-  /* a local sum (registers, no stores through out per pair), the same additions in the
-   * same order */
-  gd_friction_eval_result sum = {0.0, 0.0, 0.0, 0};
-  const double w = gd_phase_wrap(phase);
-  for (int j = 0; j < n && j < GD_FRICTION_MAX_PAIRS; ++j) {
-    if (w + (double)j >= f->path.contact_ratio) {
+/* gd_phase_wrap(p) for p > 0 below 2^52 (the usual phase): (double)(long)p is floor(p)
+ * there and p − floor(p) < 1 is exact, without the inline floor's sign and range handling
+ * (SSE2 has no rounding instruction). */
+static inline double phase_frac(double p) {
+  if (p > 0.0 && p < 0x1p52) {
+    return p - (double)(long)p;
+  }
+  return gd_phase_wrap(p);
+}
+
+/* GCC's SLP vectorizer packs the moment sums for the final store while the fallback's tail
+ * call needs them as scalars, and keeps both (with packed radii): ~16 instructions more per
+ * pair in this loop (callgrind). Scalar code here. */
+#if defined(__GNUC__) && !defined(__clang__)
+#define GD_SCALAR_LOOP __attribute__((optimize("no-tree-slp-vectorize")))
+#else
+#define GD_SCALAR_LOOP
+#endif
+
+GD_SCALAR_LOOP void gd_friction_eval_loads(const gd_friction *f, double phase, double pinion_speed,
+                                           const double *load, int n,
+                                           gd_friction_eval_result *out) {
+  const double w = phase_frac(phase);
+  if (f->tab_speed != pinion_speed) {
+    eval_loads_from(f, w, pinion_speed, load, n, 0, 0.0, 0.0, 0.0, 0, out);
+    return;
+  }
+  /* add_pair's case of a pair within the table, inline, the rest out of line: the loop
+   * makes no call and stores nothing, so f's fields serve as memory operands instead of
+   * copies that would not fit the registers; local sums, the same additions in the same
+   * order */
+  const gd_contact_path *path = &f->path;
+  const double w2 = pinion_speed * path->speed_ratio; /* Ω2, rad/s, as pair_sum_init */
+  const int n_max = n < GD_FRICTION_MAX_PAIRS ? n : GD_FRICTION_MAX_PAIRS;
+  double m1 = 0.0, m2 = 0.0, power = 0.0;
+  int pairs = 0;
+  double jd = 0.0; /* (double)j, exact */
+  for (int j = 0; j < n_max; ++j, jd += 1.0) {
+    const double age = w + jd;
+    if (age >= path->contact_ratio) {
       break;
     }
     if (load[j] > 0.0) {
-      add_pair(f, w, j, pinion_speed, load[j], &sum);
-      sum.pairs++;
+      const double q = sqrt_positive(load[j]);
+      if (!(q <= f->tab_q_max)) {
+        eval_loads_from(f, w, pinion_speed, load, n, j, m1, m2, power, pairs, out);
+        return;
+      }
+      const double s = path->s_start + age * path->base_pitch;
+      gd_friction_eval_result r = {m1, m2, power, 0};
+      add_pair_mu(path->line_length, w2, s, pinion_speed, load[j], table_mu(f, s, q), &r);
+      m1 = r.moment1;
+      m2 = r.moment2;
+      power = r.power;
+      pairs++;
     }
   }
-  *out = sum;
+  out->moment1 = m1;
+  out->moment2 = m2;
+  out->power = power;
+  out->pairs = pairs;
 }
 
 int gd_friction_pair(const gd_friction *f, double phase, double pinion_speed, double mesh_force,

@@ -67,6 +67,8 @@ void gd_friction_eval_kappa(const gd_friction *f, double phase, double pinion_sp
  * times cheaper than evaluating the law. */
 #define GD_FRICTION_TAB_S 128
 #define GD_FRICTION_TAB_Q 64
+/** Values per cell row of gd_friction.tab: two node rows interleaved. */
+#define GD_FRICTION_TAB_ROW (2 * (GD_FRICTION_TAB_Q + 1))
 
 struct gd_friction {
   const gd_friction_type *type;
@@ -87,7 +89,14 @@ struct gd_friction {
   double tab_inv_ds[2]; /**< 1 / tab_ds, 1/m */
   double tab_dq;        /**< √N */
   double tab_inv_dq;    /**< 1/√N */
-  double tab[2 * GD_FRICTION_TAB_S + 1][GD_FRICTION_TAB_Q + 1];
+  /** Cell rows of GD_FRICTION_TAB_ROW values: row i holds µ(node i, q node k) at 2k and
+   *  µ(node i + 1, q node k) at 2k + 1, so that the four corners of cell (i, k) are the
+   *  adjacent values 2k .. 2k + 3 (one address per lookup). Row 2 GD_FRICTION_TAB_S pads
+   *  with its node twice: a position on the last node of a half (x = GD_FRICTION_TAB_S or
+   *  2 GD_FRICTION_TAB_S) reads cell x with weight u = 0 on its far side instead of cell
+   *  x − 1 with u = 1: the same value for a finite µ, without a clamp of the cell index.
+   *  270 kB. */
+  double tab[(2 * GD_FRICTION_TAB_S + 1) * GD_FRICTION_TAB_ROW];
 };
 
 #endif /* GD_FRICTION_IMPL_H */
