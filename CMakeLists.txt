@@ -20,6 +20,12 @@ if(GEARDYN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Math functions need not set errno: nothing reads it after a math call (the library reports
+# domain problems through gd_status), and with errno GCC keeps a branch to the libm call
+# after every sqrt, which makes the hot loops of the right-hand sides save and restore
+# registers. Values are unchanged (the instruction is the same correctly rounded sqrt).
+add_compile_options(-fno-math-errno)
+
 # POSIX for mkdir/rename/isatty in io/ and the CLI; the numerical modules use plain C11.
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 

@@ -4,9 +4,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#if defined(__SSE2__)
-#include <emmintrin.h> /* sqrt_positive */
-#endif
 
 #include "core/sort.h"
 #include "dynamics/friction_impl.h"
@@ -277,19 +274,6 @@ static inline pair_sum pair_sum_init(const gd_friction *f, double pinion_speed) 
   return c;
 }
 
-/* √ of a pair load known to be > 0 N. sqrt() keeps a branch to the libm call that would set
- * errno for a negative argument (GCC 12 does not use the guard), and that call makes the
- * loop over the pairs save and restore registers; the SSE2 instruction is the same
- * correctly rounded square root. */
-static inline double sqrt_positive(double x) {
-#if defined(__SSE2__)
-  const __m128d v = _mm_set_sd(x);
-  return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
-#else
-  return sqrt(x);
-#endif
-}
-
 /* Adds the friction of a loaded pair at s (m from T1) carrying load N with µ = mu: the radii
  * and the sliding velocity computed as gd_contact_kinematics does (same roundings); w2 =
  * Ω2 = pinion_speed · r_b1 / r_b2, rad/s. */
@@ -310,7 +294,7 @@ static inline void add_pair(const gd_friction *f, const pair_sum *c, int tab, do
     add_pair_untabulated(f, s, pinion_speed, load, out);
     return;
   }
-  const double q = sqrt_positive(load);
+  const double q = sqrt(load);
   const double mu = q <= c->q_max ? table_mu(f, s, q) : law_mu(f, s, pinion_speed, load);
   add_pair_mu(c->line_length, c->w2, s, pinion_speed, load, mu, out);
 }
@@ -401,18 +385,8 @@ static inline double phase_frac(double p) {
   return gd_phase_wrap(p);
 }
 
-/* GCC's SLP vectorizer packs the moment sums for the final store while the fallback's tail
- * call needs them as scalars, and keeps both (with packed radii): ~16 instructions more per
- * pair in this loop (callgrind). Scalar code here. */
-#if defined(__GNUC__) && !defined(__clang__)
-#define GD_SCALAR_LOOP __attribute__((optimize("no-tree-slp-vectorize")))
-#else
-#define GD_SCALAR_LOOP
-#endif
-
-GD_SCALAR_LOOP void gd_friction_eval_loads(const gd_friction *f, double phase, double pinion_speed,
-                                           const double *load, int n,
-                                           gd_friction_eval_result *out) {
+void gd_friction_eval_loads(const gd_friction *f, double phase, double pinion_speed,
+                            const double *load, int n, gd_friction_eval_result *out) {
   const double w = phase_frac(phase);
   if (f->tab_speed != pinion_speed) {
     eval_loads_from(f, w, pinion_speed, load, n, 0, 0.0, 0.0, 0.0, 0, out);
@@ -434,7 +408,7 @@ GD_SCALAR_LOOP void gd_friction_eval_loads(const gd_friction *f, double phase, d
       break;
     }
     if (load[j] > 0.0) {
-      const double q = sqrt_positive(load[j]);
+      const double q = sqrt(load[j]);
       if (!(q <= f->tab_q_max)) {
         eval_loads_from(f, w, pinion_speed, load, n, j, m1, m2, power, pairs, out);
         return;
