@@ -718,8 +718,8 @@ typedef struct {
  * and needs no division (x <= X_i ⟺ x k_i <= F_i); k_i = k(p, T_i) from the cubics kc of
  * the segment. Inside the grid, with D_i = F_i k_{i−1} − F_{i−1} k_i, h = D_i / (k_i k_{i−1})
  * and t = (x k_{i−1} − F_{i−1}) k_i / D_i: two independent divisions (none per pair). */
-static inline void ld_locate(const pe_state *st, const double *kc, double d, double x,
-                             ld_pos *q) {
+static inline size_t ld_bracket(const pe_state *st, const double *kc, double d, double x,
+                                double *ki_out, double *km_out) {
   const size_t n = st->n_col;
   const double *f = st->ld_force;
   size_t i = st->ld_home;
@@ -743,23 +743,48 @@ static inline void ld_locate(const pe_state *st, const double *kc, double d, dou
       ki = km;
     }
   }
+  *ki_out = ki; /* k_i (i < n) */
+  *km_out = km; /* k_{i−1} (i > 0) */
+  return i;
+}
+
+/* h and t of x in bracket 0 < i < n from k_i, k_{i−1}. */
+static inline void ld_inside(const double *f, size_t i, double ki, double km, double x,
+                             double *h, double *t) {
+  const double dd = f[i] * km - f[i - 1] * ki;
+  const double g = ki / dd;
+  *h = dd / (ki * km);
+  *t = (x * km - f[i - 1]) * g;
+}
+
+static inline void ld_locate(const pe_state *st, const double *kc, double d, double x,
+                             ld_pos *q) {
+  const size_t n = st->n_col;
+  double ki, km;
+  const size_t i = ld_bracket(st, kc, d, x, &ki, &km);
   q->i = i;
   q->d = d;
   q->x = x;
   if (i == n) {
     q->kind = GD_LD_ABOVE;
-    const double x_last = f[n - 1] / km;
+    const double x_last = st->ld_force[n - 1] / km;
     q->dx = x - x_last;
   } else if (i == 0) {
     q->kind = GD_LD_BELOW;
     q->k0 = ki;
   } else {
     q->kind = GD_LD_INSIDE;
-    const double dd = f[i] * km - f[i - 1] * ki;
-    const double g = ki / dd;
-    q->h = dd / (ki * km);
-    q->t = (x * km - f[i - 1]) * g;
+    ld_inside(st->ld_force, i, ki, km, x, &q->h, &q->t);
   }
+}
+
+/* The cubic Hermite in t on a bracket of width h (GD_LD_INSIDE) with end values y0, y1 and
+ * tangents m0, m1 in x (h makes them tangents in t). */
+static inline double ld_hermite(double h, double t, double y0, double y1, double m0,
+                                double m1) {
+  const double dy = y1 - y0;
+  const double a = h * m0, b = h * m1;
+  return y0 + t * (a + t * ((3.0 * dy - 2.0 * a - b) + t * (a + b - 2.0 * dy)));
 }
 
 /* The relation through (X_i, Y_i) with tangents M_i there at the position q: the secant
@@ -786,10 +811,7 @@ static inline double ld_value(const pe_state *st, const ld_pos *q, const double 
         yc != NULL ? f[i - 1] * gd_cubic_eval(yc + (i - 1) * y_stride, d) : f[i - 1];
     const double m0 = gd_cubic_eval(mc + (i - 1) * m_stride, d);
     const double m1 = gd_cubic_eval(mc + i * m_stride, d);
-    /* cubic Hermite in t with end values y0, y1 and tangents m0, m1 */
-    const double h = q->h, t = q->t, dy = y1 - y0;
-    const double a = h * m0, b = h * m1;
-    return y0 + t * (a + t * ((3.0 * dy - 2.0 * a - b) + t * (a + b - 2.0 * dy)));
+    return ld_hermite(q->h, q->t, y0, y1, m0, m1);
   }
   }
 }
@@ -829,84 +851,154 @@ static double pe_pair(const void *state, double a) {
                        p - st->node_p[s]);
 }
 
-/* The load-dependent forces of the pairs of one flank (segment s at offset d, slot of pair
- * j: slot0 + j): through (X_i, σ_ij F_i) on the same brackets as pe_load_force, the
- * position located once for pairs at the same deflection. Out of line: the κ-only callers
- * stay small. */
-static void pe_pairs_ld(const pe_state *st, size_t s, double d, int slot0, int n,
-                        const double *u, const double *kappa, double *force) {
-  const size_t nc = st->n_col, ns = (size_t)st->n_slot;
-  const double *sig = st->ld_sigc + s * nc * ns * GD_CUBIC_N;
-  const double *tau = st->ld_tauc + s * nc * ns * GD_CUBIC_N;
-  const double *kc = st->ld_kc + s * nc * GD_CUBIC_N;
-  ld_pos q;
-  int located = 0;
-  for (int j = 0; j < n; ++j) {
-    if (!(u[j] > 0.0) || !(kappa[j] > 0.0)) {
-      force[j] = 0.0;
-      continue;
-    }
-    if (!located || u[j] != q.x) {
-      ld_locate(st, kc, d, u[j], &q);
-      located = 1;
-    }
-    const size_t slot = (size_t)(slot0 + j);
-    force[j] = ld_value(st, &q, sig + slot * GD_CUBIC_N, ns * GD_CUBIC_N,
-                        tau + slot * GD_CUBIC_N, ns * GD_CUBIC_N);
-  }
-}
-
-/* The pairs of ages a0 + j with one segment lookup (they share frac(a0)). */
-/* Per-slot values of the pairs of ages p + j, j < n, at wrapped phase p in segment s
- * (offset d): from the slot tables tab (kapc: κ_j, sigc: σ_j), 0 out of contact. */
-static inline void pe_slot_values(const pe_state *st, const double *tab, size_t s, double d,
-                                  double p, int n, double *out) {
-  const int ns = st->n_slot;
-  const double *c = tab + s * (size_t)ns * GD_CUBIC_N;
-  for (int j = 0; j < n; ++j) {
-    out[j] = j < ns && p + (double)j < st->eps ? gd_cubic_eval(c + j * GD_CUBIC_N, d) : 0.0;
-  }
-}
-
-static void pe_pairs_eval(const void *state, double a0, int n, const double *u, double *kappa,
-                          double *force) {
-  const pe_state *st = state;
-  const int ns = st->n_slot;
+/* Where the pairs of ages a0 + j, j < n, sit in the tables, with one segment lookup (they
+ * share frac(a0)): segment s of the wrapped phase p = frac(a0) at offset d, and pair j in
+ * slot slot0 + j (pe_slot_in: whether it is in contact). */
+typedef struct {
   size_t s;
   double d;
-  int slot0 = 0;
-  if (a0 >= 0.0 && a0 < 1.0) { /* the usual case: a wrapped phase, slot j = pair j */
-    s = pe_segment(st, a0);
-    d = a0 - st->node_p[s];
-    pe_slot_values(st, st->kapc, s, d, a0, n, kappa);
-  } else {
-    double j0 = floor(a0), p = a0 - j0;
+  double a0;
+  int slot0;
+  int wrapped; /**< a0 in [0, 1): slot j = pair j (slot0 = 0) */
+} pe_slots;
+
+static inline void pe_slots_at(const pe_state *st, double a0, pe_slots *r) {
+  double p = a0, j0 = 0.0;
+  r->wrapped = a0 >= 0.0 && a0 < 1.0;
+  if (!r->wrapped) {
+    j0 = floor(a0);
+    p = a0 - j0;
     if (!(p < 1.0)) { /* rounding of a tiny negative a0 */
       p = 0.0;
       j0 += 1.0;
     }
-    s = pe_segment(st, p);
-    d = p - st->node_p[s];
-    slot0 = (int)j0;
-    const double *kap = st->kapc + s * (size_t)ns * GD_CUBIC_N;
-    for (int j = 0; j < n; ++j) {
-      const double a = a0 + (double)j;
-      const int slot = slot0 + j;
-      kappa[j] = a >= 0.0 && a < st->eps && slot >= 0 && slot < ns
-                     ? gd_cubic_eval(kap + slot * GD_CUBIC_N, d)
-                     : 0.0;
-    }
   }
+  r->s = pe_segment(st, p);
+  r->d = p - st->node_p[r->s];
+  r->a0 = a0;
+  r->slot0 = (int)j0;
+}
+
+/* Whether pair j of r is in contact: age in [0, ε_α) and a tabulated slot (tested per pair,
+ * not as a range: a range would make the compiler split the loops of pe_slot_values and
+ * pe_flank and fill their tails with memset calls, dearer than these tests for 2–3
+ * pairs). */
+static inline int pe_slot_in(const pe_state *st, const pe_slots *r, int j) {
+  const double a = r->a0 + (double)j;
+  if (r->wrapped) {
+    return j < st->n_slot && a < st->eps;
+  }
+  const int slot = r->slot0 + j;
+  return a >= 0.0 && a < st->eps && slot >= 0 && slot < st->n_slot;
+}
+
+/* Per-slot values of the pairs at r from the slot tables tab (kapc: κ_j, sigc: σ_j), 0 out
+ * of contact. */
+static inline void pe_slot_values(const pe_state *st, const double *tab, const pe_slots *r,
+                                  int n, double *out) {
+  const double *c = tab + r->s * (size_t)st->n_slot * GD_CUBIC_N;
+  for (int j = 0; j < n; ++j) {
+    out[j] = pe_slot_in(st, r, j) ? gd_cubic_eval(c + (size_t)(r->slot0 + j) * GD_CUBIC_N, r->d)
+                                  : 0.0;
+  }
+}
+
+/* The load-dependent force of the pair in slot `slot` at deflection x > 0 (segment s,
+ * offset d): through (X_i, σ_ij F_i) on the same brackets as pe_load_force. Out of line:
+ * the rare cases of pe_pairs_eval. */
+static __attribute__((noinline)) double pe_pair_force(const pe_state *st, size_t s, double d,
+                                                      size_t slot, double x) {
+  const size_t nc = st->n_col, ns4 = (size_t)st->n_slot * GD_CUBIC_N;
+  ld_pos q;
+  ld_locate(st, st->ld_kc + s * nc * GD_CUBIC_N, d, x, &q);
+  return ld_value(st, &q, st->ld_sigc + s * nc * ns4 + slot * GD_CUBIC_N, ns4,
+                  st->ld_tauc + s * nc * ns4 + slot * GD_CUBIC_N, ns4);
+}
+
+/* pe_pairs_eval in general: any age a0 (the back flank's pairs: a0 may be negative or
+ * >= 1), κ only, or a model that is not load dependent. Out of line, like pe_pair_force:
+ * the usual case keeps a small frame. */
+static __attribute__((noinline)) void pe_pairs_eval_any(const pe_state *st, double a0, int n,
+                                                        const double *u, double *kappa,
+                                                        double *force) {
+  pe_slots r;
+  pe_slots_at(st, a0, &r);
+  pe_slot_values(st, st->kapc, &r, n, kappa);
   if (u == NULL || force == NULL) {
     return;
   }
-  if (st->n_col == 0) { /* not load dependent */
-    for (int j = 0; j < n; ++j) {
-      force[j] = u[j] > 0.0 && kappa[j] > 0.0 ? kappa[j] * u[j] : 0.0;
+  for (int j = 0; j < n; ++j) {
+    if (!(u[j] > 0.0) || !(kappa[j] > 0.0)) {
+      force[j] = 0.0;
+    } else if (st->n_col == 0) { /* not load dependent */
+      force[j] = kappa[j] * u[j];
+    } else {
+      force[j] = pe_pair_force(st, r.s, r.d, (size_t)(r.slot0 + j), u[j]);
     }
+  }
+}
+
+/* The pairs of one flank: κ_j, and with u and force the pairs' elastic forces P_j(a_j, u_j)
+ * (load dependent: through (X_i, σ_ij F_i), the law of pe_pair_force). The usual case (the
+ * hot path of the per-pair dynamic model: a wrapped phase, slot j = pair j, a load-dependent
+ * model) is pe_pair_force's arithmetic specialised: the bracket of a deflection is located
+ * once for the pairs at the same deflection (error-free pairs: all of them) and only for a
+ * pair that is loaded and in contact, its columns and forces are set up once, and the
+ * fields are held in locals (the stores to kappa and force could alias them). The contact
+ * test stays per pair: as a range the compiler would split the loop and fill its tail with
+ * memset calls, dearer than the tests for 2–3 pairs. */
+static void pe_pairs_eval(const void *state, double a0, int n, const double *u, double *kappa,
+                          double *force) {
+  const pe_state *st = state;
+  if (!(a0 >= 0.0 && a0 < 1.0) || u == NULL || force == NULL || st->n_col == 0) {
+    pe_pairs_eval_any(st, a0, n, u, kappa, force);
     return;
   }
-  pe_pairs_ld(st, s, d, slot0, n, u, kappa, force);
+  const size_t s = pe_segment(st, a0);
+  const double d = a0 - st->node_p[s];
+  const int ns = st->n_slot;
+  const double eps = st->eps;
+  const size_t nc = st->n_col, ns4 = (size_t)ns * GD_CUBIC_N;
+  const double *kap = st->kapc + s * ns4, *f = st->ld_force;
+  const double *kc = st->ld_kc + s * nc * GD_CUBIC_N;
+  const double *sig = st->ld_sigc + s * nc * ns4, *tau = st->ld_tauc + s * nc * ns4;
+  /* the last located deflection xq (NaN: none yet); inside the grid: its bracket's h, t,
+   * F_{i−1}, F_i and the σ, τ columns i − 1 (column i: + ns4) */
+  double xq = NAN, h = 0.0, t = 0.0, f0 = 0.0, f1 = 0.0;
+  const double *sig0 = sig, *tau0 = tau;
+  int inside = 0;
+  for (int j = 0; j < n; ++j) {
+    double k = 0.0, fj = 0.0;
+    if (j < ns && a0 + (double)j < eps) { /* in contact */
+      const size_t slot = (size_t)j * GD_CUBIC_N;
+      const double x = u[j];
+      k = gd_cubic_eval(kap + slot, d);
+      if (x > 0.0 && k > 0.0) {
+        if (x != xq) {
+          double ki, km;
+          const size_t i = ld_bracket(st, kc, d, x, &ki, &km);
+          xq = x;
+          inside = i > 0 && i < nc;
+          if (inside) {
+            ld_inside(f, i, ki, km, x, &h, &t);
+            f0 = f[i - 1];
+            f1 = f[i];
+            sig0 = sig + (i - 1) * ns4;
+            tau0 = tau + (i - 1) * ns4;
+          }
+        }
+        if (inside) { /* ld_value's GD_LD_INSIDE case */
+          const double *sj = sig0 + slot, *tj = tau0 + slot;
+          fj = ld_hermite(h, t, f0 * gd_cubic_eval(sj, d), f1 * gd_cubic_eval(sj + ns4, d),
+                          gd_cubic_eval(tj, d), gd_cubic_eval(tj + ns4, d));
+        } else {
+          fj = pe_pair_force(st, s, d, (size_t)j, x);
+        }
+      }
+    }
+    kappa[j] = k;
+    force[j] = fj;
+  }
 }
 
 /* k, the mesh force F(p, x) and the pairs' κ_j at one wrapped phase p with one segment
@@ -915,8 +1007,10 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
 static double pe_mesh_eval(const void *state, double p, double x, double *force, int n,
                            double *kappa) {
   const pe_state *st = state;
-  const size_t s = pe_segment(st, p);
-  const double d = p - st->node_p[s];
+  pe_slots r;
+  pe_slots_at(st, p, &r); /* p is wrapped */
+  const size_t s = r.s;
+  const double d = r.d;
   const double k = gd_cubic_eval(st->kc + s * GD_CUBIC_N, d);
   if (force != NULL) {
     const size_t nc = st->n_col;
@@ -932,7 +1026,7 @@ static double pe_mesh_eval(const void *state, double p, double x, double *force,
   }
   if (kappa != NULL) {
     /* the weights of gd_stiffness_pair_weights: the load shares with relief, else κ_j */
-    pe_slot_values(st, st->relief != NULL ? st->sigc : st->kapc, s, d, p, n, kappa);
+    pe_slot_values(st, st->relief != NULL ? st->sigc : st->kapc, &r, n, kappa);
   }
   return k;
 }
@@ -940,8 +1034,9 @@ static double pe_mesh_eval(const void *state, double p, double x, double *force,
 /* Load shares σ_j of the pairs of ages w + j at wrapped phase w (0 out of contact). */
 static void pe_pair_shares(const void *state, double w, int n, double *share) {
   const pe_state *st = state;
-  const size_t s = pe_segment(st, w);
-  pe_slot_values(st, st->sigc, s, w - st->node_p[s], w, n, share);
+  pe_slots r;
+  pe_slots_at(st, w, &r);
+  pe_slot_values(st, st->sigc, &r, n, share);
 }
 
 const gd_stiffness_type gd_stiffness_type_potential_energy = {
