@@ -63,6 +63,9 @@
 #define GD_PE_JUMP_WIDTH 2.5e-10
 /** Contact ratios within this distance of an integer: entry and exit coincide (one jump). */
 #define GD_PE_INTEGER_EPS_TOL 1e-12
+/** Segment lookup buckets per phase node (pe_segment): finer than the node spacing, so that
+ *  a lookup rarely steps. */
+#define GD_PE_BUCKETS_PER_NODE 4
 /** At most two jumps (entry, exit), each one breakpoint. */
 #define GD_PE_MAX_BREAKPOINTS 2
 
@@ -91,8 +94,10 @@ typedef struct {
   size_t n_node;
   double *node_p;  /**< n_node phases, node_p[0] = 0 (the entry jump), and node_p[n_node] =
                         1 (the end of the last segment: a sentinel for the lookup) */
-  int *bucket;     /**< n_node + 1 entries: bucket[b] = last node with node_p <= b / n_node */
-  double n_node_d; /**< n_node as a double (bucket index) */
+  /* n_bucket + 1 uniform buckets (pe_segment): bucket[b] = the last node i with
+   * node_p[i] · n_bucket < b in floating point (node 0 if none) */
+  int *bucket;
+  double n_bucket_d; /**< n_bucket as a double */
   int n_slot;      /**< pairs tabulated per phase: ⌊ε_α⌋ + 1 (at most GD_MESH_MAX_PAIRS) */
   double *kc;      /**< k(p): [s][GD_CUBIC_N] */
   /* Per-pair secant stiffness κ_j(p) = F_j / (approach − e_j) of the pair of age p + j:
@@ -110,13 +115,16 @@ typedef struct {
   size_t ld_home;  /**< the column of the configured torque (where brackets are sought first) */
   int ld_home_own; /**< 1: that column is this state itself (built once), not in ld */
   double *ld_force;
-  double *ld_kc;   /**< k(p, T_i): [s][i][GD_CUBIC_N] */
-  double *ld_sigc; /**< σ_j(p, T_i): [s][i][j][GD_CUBIC_N] */
+  /* The tables of the grid columns i, one block of ld_bs doubles per segment s (ld_seg:
+   * what one evaluation reads lies together): k(p, T_i) at [i][GD_CUBIC_N], then per column
+   * i and slot j (ld_pair_off) the pair's load share σ_j(p, T_i) and its tangent τ_ij
+   * (below), GD_CUBIC_N each; column i + 1 of a slot is ld_pstride further. */
+  double *ld_blk;
+  size_t ld_bs, ld_pstride;
   /* Tangents dF/dx of the force-deflection relation at its nodes X_0 … X_{n−1} (index
-   * t = 0 … n−1): of the mesh, [s][t][GD_CUBIC_N], and of each pair, [s][t][j][GD_CUBIC_N]
-   * (the pairs' add up to the mesh's). */
+   * t = 0 … n−1): of the mesh, [s][t][GD_CUBIC_N], and of each pair, τ_tj in ld_blk (the
+   * pairs' add up to the mesh's). */
   double *ld_tc;
-  double *ld_tauc;
   unsigned char *lin; /**< n_node flags: segment s is a jump (straight) */
   /* The mesh with the tip reliefs only (NULL: none), kept for the pairs' relief separations
    * (pe_pair_relief: the per-pair dynamic contact closes each pair's own gap). */
@@ -135,27 +143,21 @@ static void pe_free(void *state) {
   free(st->sigc);
   gd_kz_tables_destroy(&st->ld);
   free(st->ld_force);
-  free(st->ld_kc);
-  free(st->ld_sigc);
+  free(st->ld_blk);
   free(st->ld_tc);
-  free(st->ld_tauc);
   free(st->lin);
   gd_mesh_destroy(&st->relief);
   free(st);
 }
 
-/* Segment holding the wrapped phase p in [0, 1): a uniform bucket, then at most a few steps
- * (the nodes are uniform except the jump sides; node_p[0] = 0 <= p < 1 = node_p[n] bound
- * both loops). int, not size_t: the conversion from double is one instruction. */
+/* Segment holding the wrapped phase p in [0, 1): a uniform bucket, then the steps to the
+ * last node <= p (rarely any: GD_PE_BUCKETS_PER_NODE buckets per node, and the nodes are
+ * uniform except the jump sides; node_p[n] = 1 > p ends the walk). b = ⌊fl(p · n_b)⌋ <= n_b
+ * (no clamp: bucket has n_b + 1 entries), and the bucket's node has fl(node_p · n_b) < b <=
+ * fl(p · n_b), so node_p < p (the rounded product is monotone): no step back. int, not
+ * size_t: the conversion from double is one instruction. */
 static inline size_t pe_segment(const pe_state *st, double p) {
-  int b = (int)(p * st->n_node_d);
-  if (b >= (int)st->n_node) {
-    b = (int)st->n_node - 1;
-  }
-  int i = st->bucket[b];
-  while (st->node_p[i] > p) { /* rounding of p·n */
-    --i;
-  }
+  int i = st->bucket[(int)(p * st->n_bucket_d)];
   while (st->node_p[i + 1] <= p) {
     ++i;
   }
@@ -165,6 +167,16 @@ static inline size_t pe_segment(const pe_state *st, double p) {
 /* Length of segment s. */
 static double pe_seg_len(const pe_state *st, size_t s) {
   return st->node_p[s + 1] - st->node_p[s];
+}
+
+/* The load-dependent block of segment s; its k(p, T_i) columns come first. */
+static inline const double *ld_seg(const pe_state *st, size_t s) {
+  return st->ld_blk + s * st->ld_bs;
+}
+
+/* Offset of column i, slot j (σ_ij, then τ_ij) in a segment's block. */
+static inline size_t ld_pair_off(const pe_state *st, size_t i, size_t j) {
+  return st->n_col * GD_CUBIC_N + i * st->ld_pstride + j * 2 * GD_CUBIC_N;
 }
 
 /* The inputs every table needs: a pair and a torque > 0. */
@@ -228,7 +240,7 @@ static gd_status pe_alloc(gd_stiffness *s, double eps, size_t n, pe_nodes *v, gd
   st->kc = malloc(n_ph * GD_CUBIC_N * sizeof *st->kc);
   st->kapc = malloc(n_ph * ns * GD_CUBIC_N * sizeof *st->kapc);
   st->sigc = malloc(n_ph * ns * GD_CUBIC_N * sizeof *st->sigc);
-  st->bucket = malloc((n_ph + 1) * sizeof *st->bucket);
+  st->bucket = malloc((GD_PE_BUCKETS_PER_NODE * n_ph + 1) * sizeof *st->bucket);
   v->k = malloc(n_ph * sizeof *v->k);
   v->kap = calloc(n_ph * ns, sizeof *v->kap);
   v->sig = calloc(n_ph * ns, sizeof *v->sig);
@@ -259,7 +271,6 @@ static gd_status pe_alloc(gd_stiffness *s, double eps, size_t n, pe_nodes *v, gd
   gd_sort_doubles(st->breakpoints, nb);
   ph[np] = 1.0;
   st->n_node = np;
-  st->n_node_d = (double)np;
   /* the segments from a jump's left side to the jump are straight (the jump itself) */
   for (size_t i = 0; i < np; ++i) {
     for (size_t j = 0; j < n_jumps; ++j) {
@@ -298,13 +309,14 @@ static void pe_finish(gd_stiffness *s, const pe_nodes *v) {
   s->mean = integral; /* the cycle has unit length */
   s->k_min = k_min;
   s->k_max = k_max;
-  size_t i = 0;
-  for (size_t b = 0; b <= np; ++b) {
-    const double edge = (double)b / (double)np;
-    while (i < np && ph[i] <= edge) {
+  const size_t nb = GD_PE_BUCKETS_PER_NODE * np;
+  st->n_bucket_d = (double)nb;
+  size_t i = 0; /* nodes 0 … i − 1 have fl(node_p · nb) < b */
+  for (size_t b = 0; b <= nb; ++b) {
+    while (i < np && ph[i] * st->n_bucket_d < (double)b) {
       ++i;
     }
-    st->bucket[b] = i == 0 ? 0 : (int)(i - 1); /* node_p[0] = 0 <= every edge */
+    st->bucket[b] = i == 0 ? 0 : (int)(i - 1); /* node_p[0] = 0 <= every phase */
   }
   s->breakpoints = st->breakpoints;
   s->n_breakpoints = st->n_breakpoints;
@@ -450,7 +462,7 @@ static gd_status ld_check(const pe_state *st, const double *grid, gd_error *err)
       const double d = 0.5 * (double)half * pe_seg_len(st, s);
       double x_prev = 0.0;
       for (size_t i = 0; i < nc; ++i) {
-        const double x = st->ld_force[i] / gd_cubic_eval(st->ld_kc + (s * nc + i) * GD_CUBIC_N, d);
+        const double x = st->ld_force[i] / gd_cubic_eval(ld_seg(st, s) + i * GD_CUBIC_N, d);
         if (!(x > x_prev)) {
           return gd_error_set(err, GD_EINPUT,
                               "mesh_stiffness.load_dependent: the deflection F/k at %g N m is "
@@ -546,14 +558,14 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const double *grid,
   const size_t nn = st->n_node, ns = (size_t)st->n_slot, nt = n;
   st->n_col = n;
   st->ld_force = malloc(n * sizeof *st->ld_force);
-  st->ld_kc = malloc(nn * n * GD_CUBIC_N * sizeof *st->ld_kc);
-  st->ld_sigc = malloc(nn * n * ns * GD_CUBIC_N * sizeof *st->ld_sigc);
+  st->ld_pstride = ns * 2 * GD_CUBIC_N;
+  st->ld_bs = n * GD_CUBIC_N + n * st->ld_pstride;
+  st->ld_blk = malloc(nn * st->ld_bs * sizeof *st->ld_blk);
   st->ld_tc = malloc(nn * nt * GD_CUBIC_N * sizeof *st->ld_tc);
-  st->ld_tauc = malloc(nn * nt * ns * GD_CUBIC_N * sizeof *st->ld_tauc);
   double *tn = malloc(nn * nt * sizeof *tn);
   double *taun = malloc(nn * nt * ns * sizeof *taun);
-  if (st->ld_force == NULL || st->ld_kc == NULL || st->ld_sigc == NULL || st->ld_tc == NULL ||
-      st->ld_tauc == NULL || tn == NULL || taun == NULL) {
+  if (st->ld_force == NULL || st->ld_blk == NULL || st->ld_tc == NULL || tn == NULL ||
+      taun == NULL) {
     free(tn);
     free(taun);
     return gd_error_set(err, GD_ENOMEM, "potential_energy: out of memory");
@@ -568,10 +580,12 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const double *grid,
       break;
     }
     for (size_t s = 0; s < nn; ++s) {
-      memcpy(st->ld_kc + (s * n + i) * GD_CUBIC_N, col->kc + s * GD_CUBIC_N,
-             GD_CUBIC_N * sizeof *st->ld_kc);
-      memcpy(st->ld_sigc + (s * n + i) * ns * GD_CUBIC_N, col->sigc + s * ns * GD_CUBIC_N,
-             ns * GD_CUBIC_N * sizeof *st->ld_sigc);
+      double *blk = st->ld_blk + s * st->ld_bs;
+      memcpy(blk + i * GD_CUBIC_N, col->kc + s * GD_CUBIC_N, GD_CUBIC_N * sizeof *blk);
+      for (size_t j = 0; j < ns; ++j) {
+        memcpy(blk + ld_pair_off(st, i, j), col->sigc + (s * ns + j) * GD_CUBIC_N,
+               GD_CUBIC_N * sizeof *blk);
+      }
     }
   }
   if (rc == GD_OK) {
@@ -589,7 +603,7 @@ static gd_status ld_build(pe_state *st, const gd_pair *pair, const double *grid,
       for (size_t j = 0; j < ns; ++j) {
         const double y_end = j + 1 < ns ? taun[t * ns + j + 1] : 0.0;
         gd_hermite_build(nn, st->node_p, 1.0, taun + t * ns + j, nt * ns, y_end, st->lin,
-                         st->ld_tauc + (t * ns + j) * GD_CUBIC_N, nt * ns * GD_CUBIC_N);
+                         st->ld_blk + ld_pair_off(st, t, j) + GD_CUBIC_N, st->ld_bs);
       }
     }
   }
@@ -822,7 +836,7 @@ static double pe_load_force(const void *state, double p, double x) {
   const size_t n = st->n_col;
   const size_t s = pe_segment(st, p);
   ld_pos q;
-  ld_locate(st, st->ld_kc + s * n * GD_CUBIC_N, p - st->node_p[s], x, &q);
+  ld_locate(st, ld_seg(st, s), p - st->node_p[s], x, &q);
   return ld_value(st, &q, NULL, 0, st->ld_tc + s * n * GD_CUBIC_N, GD_CUBIC_N);
 }
 
@@ -908,11 +922,10 @@ static inline void pe_slot_values(const pe_state *st, const double *tab, const p
  * the rare cases of pe_pairs_eval. */
 static __attribute__((noinline)) double pe_pair_force(const pe_state *st, size_t s, double d,
                                                       size_t slot, double x) {
-  const size_t nc = st->n_col, ns4 = (size_t)st->n_slot * GD_CUBIC_N;
+  const double *blk = ld_seg(st, s), *pc = blk + ld_pair_off(st, 0, slot);
   ld_pos q;
-  ld_locate(st, st->ld_kc + s * nc * GD_CUBIC_N, d, x, &q);
-  return ld_value(st, &q, st->ld_sigc + s * nc * ns4 + slot * GD_CUBIC_N, ns4,
-                  st->ld_tauc + s * nc * ns4 + slot * GD_CUBIC_N, ns4);
+  ld_locate(st, blk, d, x, &q);
+  return ld_value(st, &q, pc, st->ld_pstride, pc + GD_CUBIC_N, st->ld_pstride);
 }
 
 /* pe_pairs_eval in general: any age a0 (the back flank's pairs: a0 may be negative or
@@ -958,21 +971,19 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
   const double d = a0 - st->node_p[s];
   const int ns = st->n_slot;
   const double eps = st->eps;
-  const size_t nc = st->n_col, ns4 = (size_t)ns * GD_CUBIC_N;
-  const double *kap = st->kapc + s * ns4, *f = st->ld_force;
-  const double *kc = st->ld_kc + s * nc * GD_CUBIC_N;
-  const double *sig = st->ld_sigc + s * nc * ns4, *tau = st->ld_tauc + s * nc * ns4;
+  const size_t nc = st->n_col, ps = st->ld_pstride;
+  const double *kap = st->kapc + s * (size_t)ns * GD_CUBIC_N, *f = st->ld_force;
+  const double *kc = ld_seg(st, s), *pc = kc + ld_pair_off(st, 0, 0);
   /* the last located deflection xq (NaN: none yet); inside the grid: its bracket's h, t,
-   * F_{i−1}, F_i and the σ, τ columns i − 1 (column i: + ns4) */
+   * F_{i−1}, F_i and the pairs' columns i − 1 (pb; column i: + ps) */
   double xq = NAN, h = 0.0, t = 0.0, f0 = 0.0, f1 = 0.0;
-  const double *sig0 = sig, *tau0 = tau;
+  const double *pb = pc;
   int inside = 0;
   for (int j = 0; j < n; ++j) {
     double k = 0.0, fj = 0.0;
     if (j < ns && a0 + (double)j < eps) { /* in contact */
-      const size_t slot = (size_t)j * GD_CUBIC_N;
       const double x = u[j];
-      k = gd_cubic_eval(kap + slot, d);
+      k = gd_cubic_eval(kap + (size_t)j * GD_CUBIC_N, d);
       if (x > 0.0 && k > 0.0) {
         if (x != xq) {
           double ki, km;
@@ -983,14 +994,13 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
             ld_inside(f, i, ki, km, x, &h, &t);
             f0 = f[i - 1];
             f1 = f[i];
-            sig0 = sig + (i - 1) * ns4;
-            tau0 = tau + (i - 1) * ns4;
+            pb = pc + (i - 1) * ps;
           }
         }
-        if (inside) { /* ld_value's GD_LD_INSIDE case */
-          const double *sj = sig0 + slot, *tj = tau0 + slot;
-          fj = ld_hermite(h, t, f0 * gd_cubic_eval(sj, d), f1 * gd_cubic_eval(sj + ns4, d),
-                          gd_cubic_eval(tj, d), gd_cubic_eval(tj + ns4, d));
+        if (inside) { /* ld_value's GD_LD_INSIDE case: σ, τ of columns i − 1 and i */
+          const double *c0 = pb + (size_t)j * 2 * GD_CUBIC_N, *c1 = c0 + ps;
+          fj = ld_hermite(h, t, f0 * gd_cubic_eval(c0, d), f1 * gd_cubic_eval(c1, d),
+                          gd_cubic_eval(c0 + GD_CUBIC_N, d), gd_cubic_eval(c1 + GD_CUBIC_N, d));
         } else {
           fj = pe_pair_force(st, s, d, (size_t)j, x);
         }
@@ -1020,7 +1030,7 @@ static double pe_mesh_eval(const void *state, double p, double x, double *force,
       *force = k * x;
     } else {
       ld_pos q;
-      ld_locate(st, st->ld_kc + s * nc * GD_CUBIC_N, d, x, &q);
+      ld_locate(st, ld_seg(st, s), d, x, &q);
       *force = ld_value(st, &q, NULL, 0, st->ld_tc + s * nc * GD_CUBIC_N, GD_CUBIC_N);
     }
   }
