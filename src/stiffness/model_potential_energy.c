@@ -917,6 +917,18 @@ static inline void pe_slot_values(const pe_state *st, const double *tab, const p
   }
 }
 
+/* pe_slot_values at a wrapped phase p (segment s, offset d; slot j = pair j) with the fields
+ * in locals: the lumped model's per-instant path (pe_mesh_eval). */
+static inline void pe_wrapped_values(const pe_state *st, const double *tab, size_t s, double d,
+                                     double p, int n, double *out) {
+  const int ns = st->n_slot;
+  const double eps = st->eps;
+  const double *c = tab + s * (size_t)ns * GD_CUBIC_N;
+  for (int j = 0; j < n; ++j) {
+    out[j] = j < ns && p + (double)j < eps ? gd_cubic_eval(c + (size_t)j * GD_CUBIC_N, d) : 0.0;
+  }
+}
+
 /* The load-dependent force of the pair in slot `slot` at deflection x > 0 (segment s,
  * offset d): through (X_i, σ_ij F_i) on the same brackets as pe_load_force. Out of line:
  * the rare cases of pe_pairs_eval. */
@@ -1017,10 +1029,8 @@ static void pe_pairs_eval(const void *state, double a0, int n, const double *u, 
 static double pe_mesh_eval(const void *state, double p, double x, double *force, int n,
                            double *kappa) {
   const pe_state *st = state;
-  pe_slots r;
-  pe_slots_at(st, p, &r); /* p is wrapped */
-  const size_t s = r.s;
-  const double d = r.d;
+  const size_t s = pe_segment(st, p);
+  const double d = p - st->node_p[s];
   const double k = gd_cubic_eval(st->kc + s * GD_CUBIC_N, d);
   if (force != NULL) {
     const size_t nc = st->n_col;
@@ -1036,7 +1046,7 @@ static double pe_mesh_eval(const void *state, double p, double x, double *force,
   }
   if (kappa != NULL) {
     /* the weights of gd_stiffness_pair_weights: the load shares with relief, else κ_j */
-    pe_slot_values(st, st->relief != NULL ? st->sigc : st->kapc, &r, n, kappa);
+    pe_wrapped_values(st, st->relief != NULL ? st->sigc : st->kapc, s, d, p, n, kappa);
   }
   return k;
 }
@@ -1044,9 +1054,8 @@ static double pe_mesh_eval(const void *state, double p, double x, double *force,
 /* Load shares σ_j of the pairs of ages w + j at wrapped phase w (0 out of contact). */
 static void pe_pair_shares(const void *state, double w, int n, double *share) {
   const pe_state *st = state;
-  pe_slots r;
-  pe_slots_at(st, w, &r);
-  pe_slot_values(st, st->sigc, &r, n, share);
+  const size_t s = pe_segment(st, w);
+  pe_wrapped_values(st, st->sigc, s, w - st->node_p[s], w, n, share);
 }
 
 const gd_stiffness_type gd_stiffness_type_potential_energy = {
