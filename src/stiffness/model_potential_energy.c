@@ -894,9 +894,8 @@ static inline void pe_slots_at(const pe_state *st, double a0, pe_slots *r) {
 }
 
 /* Whether pair j of r is in contact: age in [0, ε_α) and a tabulated slot (tested per pair,
- * not as a range: a range would make the compiler split the loops of pe_slot_values and
- * pe_flank and fill their tails with memset calls, dearer than these tests for 2–3
- * pairs). */
+ * not as a range: a range would make the compiler split the loop of pe_slot_values and fill
+ * its tail with memset calls, dearer than these tests for 2–3 pairs). */
 static inline int pe_slot_in(const pe_state *st, const pe_slots *r, int j) {
   const double a = r->a0 + (double)j;
   if (r->wrapped) {
