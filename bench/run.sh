@@ -16,6 +16,10 @@
 #      solve_ivp(DOP853) against `geardyn --set solver.method=dop853`: like-for-like speed
 #      ratio, steps of all four runs, K_v of dop853 against SciPy DOP853 (1 %) and against
 #      geardyn's own dopri5 run of (a). SciPy DOP853 adds about half a minute.
+#  (f) only when BENCH_PARTS contains f (not in the default abcd; ~2 min): the configurations
+#      of (d) on a 3-point demo under valgrind's callgrind, instructions of the sweeps
+#      (gd_sweep_run) against the iso6336 lumped run: a ratio that does not move with the
+#      machine's load (it is not the time ratio: instructions differ in cost).
 # Exit status: 0 ok, 1 K_v disagreement > 1 %, 2 a run failed.
 # Sizes can be changed with BENCH_POINTS, BENCH_SETTLE, BENCH_RECORD, BENCH_FROM_RPM,
 # BENCH_TO_RPM, BENCH_RAMP; BENCH_GD_RUNS (default 5) geardyn runs in (a), the median
@@ -41,6 +45,7 @@ DEMO_TARGET_S=10      # issue target for `geardyn demo` on a 2-core machine
 PE_TARGET_RATIO=3     # issue 3: potential_energy + friction demo within 3x of iso6336 lumped
 PARTS=${BENCH_PARTS:-abcd}
 D_REPEAT=${BENCH_D_REPEAT:-1}
+F_POINTS=${BENCH_F_POINTS:-3}   # (f): demo points per sweep under callgrind
 # (c): a short and a long run of the same two speeds; only the number of cycles changes
 MEM_CYCLES_SHORT=${BENCH_MEM_SHORT:-100}
 MEM_CYCLES_LONG=${BENCH_MEM_LONG:-5000}
@@ -220,10 +225,7 @@ PYEOF
 fi
 
 
-if has_part d; then
-echo "== (d) geardyn demo with potential_energy stiffness + xu_kahraman friction vs iso6336 lumped"
-echo "   (fastest of $D_REPEAT run(s) each; wall = elapsed, cpu = user + sys of both threads)"
-# label | --set overrides (one word each)
+# (d), (f): label | --set overrides (one word each)
 D_NAMES=("iso6336, lumped (reference)" "potential_energy + xu_kahraman, lumped"
          "potential_energy + xu_kahraman, lumped, load_dependent"
          "potential_energy + xu_kahraman, per_pair, load_dependent")
@@ -231,6 +233,9 @@ D_SETS=(""
         "mesh_stiffness.model=potential_energy friction.model=xu_kahraman"
         "mesh_stiffness.model=potential_energy friction.model=xu_kahraman mesh_stiffness.load_dependent=true"
         "mesh_stiffness.model=potential_energy friction.model=xu_kahraman mesh_stiffness.load_dependent=true contact.model=per_pair")
+if has_part d; then
+echo "== (d) geardyn demo with potential_energy stiffness + xu_kahraman friction vs iso6336 lumped"
+echo "   (fastest of $D_REPEAT run(s) each; wall = elapsed, cpu = user + sys of both threads)"
 declare -a D_WALL D_CPU
 for ((r = 0; r < D_REPEAT; ++r)); do
   for i in "${!D_SETS[@]}"; do
@@ -269,6 +274,30 @@ for i in 1 2 3; do
       -v c0="${D_CPU[0]}" -v g="$PE_TARGET_RATIO" \
       'BEGIN { printf "%s: wall %.2fx, cpu %.2fx of iso6336 lumped (target <= %dx: %s)\n", n,
                w / w0, c / c0, g, (w / w0 <= g) ? "met" : "NOT met" }'
+done
+echo
+fi
+
+if has_part f; then
+echo "== (f) instructions of the sweeps (callgrind, demo with sweep.points=$F_POINTS) vs iso6336 lumped"
+if ! command -v valgrind > /dev/null; then
+  echo "bench: valgrind not found (scripts/install-deps.sh --bench installs it)" >&2; exit 2
+fi
+declare -a F_IR
+for i in "${!D_SETS[@]}"; do
+  args=(--set "sweep.points=$F_POINTS")
+  for kv in ${D_SETS[$i]}; do args+=(--set "$kv"); done
+  if ! valgrind --tool=callgrind --callgrind-out-file="$TMP/cg$i.out" --toggle-collect='gd_sweep_run*' \
+       "$GD" demo "${args[@]}" --out "$TMP/cg$i" --quiet --no-plots > /dev/null 2> "$TMP/cg$i.log"; then
+    echo "bench: geardyn demo under callgrind failed: ${D_NAMES[$i]}" >&2; exit 2
+  fi
+  # "summary: N" is the total of the collected events (Ir)
+  F_IR[$i]=$(awk '/^summary:/ { print $2 }' "$TMP/cg$i.out")
+done
+printf "%-56s %16s %6s\n" "configuration" "instructions" "ratio"
+for i in "${!D_SETS[@]}"; do
+  awk -v n="${D_NAMES[$i]}" -v a="${F_IR[$i]}" -v a0="${F_IR[0]}" \
+      'BEGIN { printf "%-56s %16.0f %5.2fx\n", n, a, a / a0 }'
 done
 echo
 fi
