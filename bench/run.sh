@@ -16,10 +16,12 @@
 #      solve_ivp(DOP853) against `geardyn --set solver.method=dop853`: like-for-like speed
 #      ratio, steps of all four runs, K_v of dop853 against SciPy DOP853 (1 %) and against
 #      geardyn's own dopri5 run of (a). SciPy DOP853 adds about half a minute.
-#  (f) only when BENCH_PARTS contains f (not in the default abcd; ~2 min): the configurations
-#      of (d) on a 3-point demo under valgrind's callgrind, instructions of the sweeps
-#      (gd_sweep_run) against the iso6336 lumped run: a ratio that does not move with the
-#      machine's load (it is not the time ratio: instructions differ in cost).
+#  (f) only when BENCH_PARTS contains f (not in the default abcd; ~1 min): the configurations
+#      of (d) on a reduced demo under valgrind's callgrind (the demo's speeds, 40 points, and
+#      its 2 : 1 split of settle and record cycles, 20 + 10: about 1/50 of the demo's work),
+#      instructions of the sweeps (gd_sweep_run) against the iso6336 lumped run: a ratio
+#      that does not move with the machine's load. It is not the time ratio: the
+#      instructions of the configurations differ in cost (bench/README.md).
 # Exit status: 0 ok, 1 K_v disagreement > 1 %, 2 a run failed.
 # Sizes can be changed with BENCH_POINTS, BENCH_SETTLE, BENCH_RECORD, BENCH_FROM_RPM,
 # BENCH_TO_RPM, BENCH_RAMP; BENCH_GD_RUNS (default 5) geardyn runs in (a), the median
@@ -45,7 +47,9 @@ DEMO_TARGET_S=10      # issue target for `geardyn demo` on a 2-core machine
 PE_TARGET_RATIO=3     # issue 3: potential_energy + friction demo within 3x of iso6336 lumped
 PARTS=${BENCH_PARTS:-abcd}
 D_REPEAT=${BENCH_D_REPEAT:-1}
-F_POINTS=${BENCH_F_POINTS:-3}   # (f): demo points per sweep under callgrind
+F_POINTS=${BENCH_F_POINTS:-40}  # (f): demo points per sweep under callgrind (demo: 200)
+F_SETTLE=${BENCH_F_SETTLE:-20}  # (f): settle and record cycles per point (demo: 200 + 100)
+F_RECORD=${BENCH_F_RECORD:-10}
 # (c): a short and a long run of the same two speeds; only the number of cycles changes
 MEM_CYCLES_SHORT=${BENCH_MEM_SHORT:-100}
 MEM_CYCLES_LONG=${BENCH_MEM_LONG:-5000}
@@ -279,13 +283,14 @@ echo
 fi
 
 if has_part f; then
-echo "== (f) instructions of the sweeps (callgrind, demo with sweep.points=$F_POINTS) vs iso6336 lumped"
+echo "== (f) instructions of the sweeps (callgrind; demo with $F_POINTS points, $F_SETTLE + $F_RECORD cycles) vs iso6336 lumped"
 if ! command -v valgrind > /dev/null; then
   echo "bench: valgrind not found (scripts/install-deps.sh --bench installs it)" >&2; exit 2
 fi
 declare -a F_IR
 for i in "${!D_SETS[@]}"; do
-  args=(--set "sweep.points=$F_POINTS")
+  args=(--set "sweep.points=$F_POINTS" --set "sweep.settle_cycles=$F_SETTLE"
+        --set "sweep.record_cycles=$F_RECORD")
   for kv in ${D_SETS[$i]}; do args+=(--set "$kv"); done
   if ! valgrind --tool=callgrind --callgrind-out-file="$TMP/cg$i.out" --toggle-collect='gd_sweep_run*' \
        "$GD" demo "${args[@]}" --out "$TMP/cg$i" --quiet --no-plots > /dev/null 2> "$TMP/cg$i.log"; then

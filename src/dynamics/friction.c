@@ -345,9 +345,19 @@ static inline void eval_weighted(const gd_friction *f, double w, double pinion_s
   *out = sum;
 }
 
+/* gd_phase_wrap(p) for p > 0 below 2^52 (the usual phase): (double)(long)p is floor(p)
+ * there and p − floor(p) < 1 is exact, without the inline floor's sign and range handling
+ * (SSE2 has no rounding instruction). */
+static inline double phase_frac(double p) {
+  if (p > 0.0 && p < 0x1p52) {
+    return p - (double)(long)p;
+  }
+  return gd_phase_wrap(p);
+}
+
 void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, double mesh_force,
                       gd_friction_eval_result *out) {
-  const double w = gd_phase_wrap(phase);
+  const double w = phase_frac(phase);
   double weight[GD_FRICTION_MAX_PAIRS];
   double total = 0.0;
   const int n = pair_weights(f, w, weight, &total);
@@ -357,7 +367,7 @@ void gd_friction_eval(const gd_friction *f, double phase, double pinion_speed, d
 void gd_friction_eval_kappa(const gd_friction *f, double phase, double pinion_speed,
                             double mesh_force, const double *kappa, int n_kappa,
                             gd_friction_eval_result *out) {
-  const double w = gd_phase_wrap(phase);
+  const double w = phase_frac(phase);
   int n = 0; /* the pairs gd_stiffness_pair_weights counts */
   while (n < f->max_pairs && w + (double)n < f->path.contact_ratio) {
     ++n;
@@ -373,16 +383,6 @@ void gd_friction_eval_kappa(const gd_friction *f, double phase, double pinion_sp
     total += weight[j];
   }
   eval_weighted(f, w, pinion_speed, mesh_force, weight, n, total, out);
-}
-
-/* gd_phase_wrap(p) for p > 0 below 2^52 (the usual phase): (double)(long)p is floor(p)
- * there and p − floor(p) < 1 is exact, without the inline floor's sign and range handling
- * (SSE2 has no rounding instruction). */
-static inline double phase_frac(double p) {
-  if (p > 0.0 && p < 0x1p52) {
-    return p - (double)(long)p;
-  }
-  return gd_phase_wrap(p);
 }
 
 void gd_friction_eval_loads(const gd_friction *f, double phase, double pinion_speed,
