@@ -324,7 +324,38 @@ static __attribute__((noinline)) void eval_loads_from(const gd_friction *f, doub
   *out = sum;
 }
 
-/* gd_friction_eval at wrapped phase w with the pairs' weights given (n pairs, Σ = total). */
+/* The tabulated case of add_pair for a pair of age `age` with load > 0 N and q = √load <=
+ * tab_q_max, on sums held by the caller (registers); w2 = Ω2 as pair_sum_init. */
+static inline void add_tabulated(const gd_friction *f, double w2, double age, double pinion_speed,
+                                 double load, double q, double *m1, double *m2, double *power) {
+  const gd_contact_path *path = &f->path;
+  const double s = path->s_start + age * path->base_pitch;
+  gd_friction_eval_result r = {*m1, *m2, *power, 0};
+  add_pair_mu(path->line_length, w2, s, pinion_speed, load, table_mu(f, s, q), &r);
+  *m1 = r.moment1;
+  *m2 = r.moment2;
+  *power = r.power;
+}
+
+/* eval_weighted from pair j on, the pairs before it summed to (m1, m2, power): out of line,
+ * for what its loop leaves (no table at this speed, a pair without load or above the table),
+ * so that the loop makes no call. */
+static __attribute__((noinline)) void weighted_from(const gd_friction *f, double w,
+                                                    double pinion_speed, const double *weight,
+                                                    double per_weight, int n, int j, double m1,
+                                                    double m2, double power,
+                                                    gd_friction_eval_result *out) {
+  const pair_sum c = pair_sum_init(f, pinion_speed);
+  const int tab = f->tab_speed == pinion_speed;
+  gd_friction_eval_result sum = {m1, m2, power, n};
+  for (; j < n; ++j) {
+    add_pair(f, &c, tab, w + (double)j, pinion_speed, weight[j] * per_weight, &sum);
+  }
+  *out = sum;
+}
+
+/* gd_friction_eval at wrapped phase w with the pairs' weights given (n pairs, Σ = total):
+ * pair j carries weight_j F / total. */
 static inline void eval_weighted(const gd_friction *f, double w, double pinion_speed,
                                  double mesh_force, const double *weight, int n, double total,
                                  gd_friction_eval_result *out) {
@@ -336,13 +367,27 @@ static inline void eval_weighted(const gd_friction *f, double w, double pinion_s
     return;
   }
   const double per_weight = mesh_force / total;
-  const pair_sum c = pair_sum_init(f, pinion_speed);
-  const int tab = f->tab_speed == pinion_speed;
-  gd_friction_eval_result sum = {0.0, 0.0, 0.0, n}; /* local: see gd_friction_eval_loads */
-  for (int j = 0; j < n; ++j) {
-    add_pair(f, &c, tab, w + (double)j, pinion_speed, weight[j] * per_weight, &sum);
+  if (f->tab_speed != pinion_speed) {
+    weighted_from(f, w, pinion_speed, weight, per_weight, n, 0, 0.0, 0.0, 0.0, out);
+    return;
   }
-  *out = sum;
+  /* as in gd_friction_eval_loads: the tabulated pairs inline, local sums, the same additions
+   * in the same order as add_pair's */
+  const double w2 = pinion_speed * f->path.speed_ratio;
+  double m1 = 0.0, m2 = 0.0, power = 0.0;
+  double jd = 0.0; /* (double)j, exact */
+  for (int j = 0; j < n; ++j, jd += 1.0) {
+    const double load = weight[j] * per_weight;
+    const double q = sqrt(load);
+    if (!(load > 0.0) || !(q <= f->tab_q_max)) {
+      weighted_from(f, w, pinion_speed, weight, per_weight, n, j, m1, m2, power, out);
+      return;
+    }
+    add_tabulated(f, w2, w + jd, pinion_speed, load, q, &m1, &m2, &power);
+  }
+  out->moment1 = m1;
+  out->moment2 = m2;
+  out->power = power;
 }
 
 /* gd_phase_wrap(p) for p > 0 below 2^52 (the usual phase): (double)(long)p is floor(p)
@@ -413,12 +458,7 @@ void gd_friction_eval_loads(const gd_friction *f, double phase, double pinion_sp
         eval_loads_from(f, w, pinion_speed, load, n, j, m1, m2, power, pairs, out);
         return;
       }
-      const double s = path->s_start + age * path->base_pitch;
-      gd_friction_eval_result r = {m1, m2, power, 0};
-      add_pair_mu(path->line_length, w2, s, pinion_speed, load[j], table_mu(f, s, q), &r);
-      m1 = r.moment1;
-      m2 = r.moment2;
-      power = r.power;
+      add_tabulated(f, w2, age, pinion_speed, load[j], q, &m1, &m2, &power);
       pairs++;
     }
   }
