@@ -102,8 +102,8 @@ static void add_relief(const gd_model *m, double pk, double nw, double nb, doubl
  * with one table lookup (their ages share the fractional part). uw, ub (NULL: not needed):
  * the slots' deflections, for the elastic forces fw, fb of a load-dependent model. */
 static inline void slots_eval(const gd_model *m, double pk, double nw, double nb, int back,
-                       const double *uw, const double *ub, double *kw, double *kb, double *fw,
-                       double *fb) {
+                              const double *uw, const double *ub, double *kw, double *kb,
+                              double *fw, double *fb) {
   const gd_pairs *pp = m->pairs;
   const int n = pp->n;
   const double u = pk - nw;             /* working age of slot 0 */
@@ -315,7 +315,8 @@ static inline double pairs_force(const gd_model *m, const gd_pkin *restrict q,
     for (int j = 0; j < n; ++j) {
       double fbj = 0.0;
       if (((on_b >> j) & 1u) && q->kb[j] > 0.0) {
-        fbj = -back_elastic(m, q, j, -(x + jn + q->eb[j])) + pair_c(m, q->kb[j], q->kb_sum) * xdot;
+        fbj = -back_elastic(m, q, j, -(x + jn + q->eb[j])) +
+              pair_c(m, q->kb[j], q->kb_sum) * xdot;
         fb += fbj;
         any_b |= fbj < 0.0;
       }
