@@ -19,9 +19,11 @@
 #  (f) only when BENCH_PARTS contains f (not in the default abcd; ~1 min): the configurations
 #      of (d) on a reduced demo under valgrind's callgrind (the demo's speeds, 40 points, and
 #      its 2 : 1 split of settle and record cycles, 20 + 10: about 1/50 of the demo's work),
-#      instructions of the sweeps (gd_sweep_run) against the iso6336 lumped run: a ratio
-#      that does not move with the machine's load. It is not the time ratio: the
-#      instructions of the configurations differ in cost (bench/README.md).
+#      instructions of the time integration (gd_ode_advance: right-hand sides, solver,
+#      observers; not the per-point set-up, which is < 1 % of the demo but ten times that
+#      share with a tenth of its cycles) against the iso6336 lumped run: a ratio that does
+#      not move with the machine's load. It is not the time ratio: the instructions of the
+#      configurations differ in cost (bench/README.md).
 # Exit status: 0 ok, 1 K_v disagreement > 1 %, 2 a run failed.
 # Sizes can be changed with BENCH_POINTS, BENCH_SETTLE, BENCH_RECORD, BENCH_FROM_RPM,
 # BENCH_TO_RPM, BENCH_RAMP; BENCH_GD_RUNS (default 5) geardyn runs in (a), the median
@@ -283,7 +285,7 @@ echo
 fi
 
 if has_part f; then
-echo "== (f) instructions of the sweeps (callgrind; demo with $F_POINTS points, $F_SETTLE + $F_RECORD cycles) vs iso6336 lumped"
+echo "== (f) instructions of the time integration (callgrind, gd_ode_advance; demo with $F_POINTS points, $F_SETTLE + $F_RECORD cycles) vs iso6336 lumped"
 if ! command -v valgrind > /dev/null; then
   echo "bench: valgrind not found (scripts/install-deps.sh --bench installs it)" >&2; exit 2
 fi
@@ -292,7 +294,7 @@ for i in "${!D_SETS[@]}"; do
   args=(--set "sweep.points=$F_POINTS" --set "sweep.settle_cycles=$F_SETTLE"
         --set "sweep.record_cycles=$F_RECORD")
   for kv in ${D_SETS[$i]}; do args+=(--set "$kv"); done
-  if ! valgrind --tool=callgrind --callgrind-out-file="$TMP/cg$i.out" --toggle-collect='gd_sweep_run*' \
+  if ! valgrind --tool=callgrind --callgrind-out-file="$TMP/cg$i.out" --toggle-collect='gd_ode_advance' \
        "$GD" demo "${args[@]}" --out "$TMP/cg$i" --quiet --no-plots > /dev/null 2> "$TMP/cg$i.log"; then
     echo "bench: geardyn demo under callgrind failed: ${D_NAMES[$i]}" >&2; exit 2
   fi
