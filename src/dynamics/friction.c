@@ -339,19 +339,20 @@ static inline void add_tabulated(const gd_friction *f, double w2, double age, do
 
 /* eval_weighted from pair j on, the pairs before it summed to (m1, m2, power): out of line,
  * for what its loop leaves (no table at this speed, a pair without load or above the table),
- * so that the loop makes no call. */
+ * so that the loop makes no call. Pair i carries weight_i · per_weight; those are
+ * eval_loads_from's loads (it skips a pair without load, which would add µ · 0 = 0: every
+ * law gives a finite µ at zero load), and all n pairs count. */
 static __attribute__((noinline)) void weighted_from(const gd_friction *f, double w,
                                                     double pinion_speed, const double *weight,
                                                     double per_weight, int n, int j, double m1,
                                                     double m2, double power,
                                                     gd_friction_eval_result *out) {
-  const pair_sum c = pair_sum_init(f, pinion_speed);
-  const int tab = f->tab_speed == pinion_speed;
-  gd_friction_eval_result sum = {m1, m2, power, n};
-  for (; j < n; ++j) {
-    add_pair(f, &c, tab, w + (double)j, pinion_speed, weight[j] * per_weight, &sum);
+  double load[GD_FRICTION_MAX_PAIRS];
+  for (int i = j; i < n && i < GD_FRICTION_MAX_PAIRS; ++i) {
+    load[i] = weight[i] * per_weight;
   }
-  *out = sum;
+  eval_loads_from(f, w, pinion_speed, load, n, j, m1, m2, power, 0, out);
+  out->pairs = n;
 }
 
 /* gd_friction_eval at wrapped phase w with the pairs' weights given (n pairs, Σ = total):
