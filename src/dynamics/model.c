@@ -29,6 +29,11 @@ enum { GD_EVENT_FLANK = 0, GD_EVENT_BACK = 1 };
  * above the table the law is evaluated exactly, so this sets only speed, not accuracy. */
 #define GD_FRICTION_TABLE_LOAD_FACTOR 8.0
 
+/* Pairs whose stiffness weights the lumped rhs gets with the mesh stiffness for friction
+ * (ε_α < 4 for every model that resolves pairs, gd_mesh_create; more pairs: friction's own
+ * lookup). */
+#define GD_LUMPED_KAPPA_PAIRS 4
+
 /* Friction and the merged breakpoints; the model is otherwise complete. */
 static gd_status model_init_friction(gd_model *m, const gd_friction_params *fp,
                                      gd_error *err) {
@@ -39,6 +44,11 @@ static gd_status model_init_friction(gd_model *m, const gd_friction_params *fp,
   if (st != GD_OK) {
     return st;
   }
+  /* the pair weights the lumped rhs asks the stiffness for: as many as can be in contact
+   * (⌈ε_α⌉, friction's own count), at most GD_LUMPED_KAPPA_PAIRS; no slots beyond the
+   * model's to fill with zeros per call */
+  const double eps = gd_pair_get_geom(m->pair)->contact_ratio;
+  m->n_kappa = (int)fmin((double)GD_LUMPED_KAPPA_PAIRS, ceil(eps));
   const double *sb = NULL;
   const double *fb = NULL;
   const size_t ns = gd_stiffness_breakpoints(m->stiffness, &sb);
@@ -241,10 +251,6 @@ static double model_force_load_dependent(const gd_model *m, const gd_kin *q) {
   }
 }
 
-/* Pairs whose stiffness weights the lumped rhs gets with the mesh stiffness for friction
- * (ε_α < 4 for every model that resolves pairs, gd_mesh_create; more pairs: friction's own
- * lookup). */
-#define GD_LUMPED_KAPPA_PAIRS 4
 
 /* Friction of the lumped mesh force f at the (windowed) phase pk: on the working pairs
  * while the working flank pushes (f > 0; with the pair weights kappa[0..n_kappa) of phase
@@ -281,7 +287,7 @@ model_rhs_impl(double t, const double *y, double *dydt, const gd_model *m, int p
       q.pk = model_window_phase(m, q.phase);
       const int back = m->contact == GD_CONTACT_BACK;
       double fe = 0.0;
-      n_kappa = m->friction != NULL ? GD_LUMPED_KAPPA_PAIRS : 0;
+      n_kappa = m->friction != NULL ? m->n_kappa : 0;
       q.k = gd_stiffness_mesh_eval(m->stiffness, q.pk, back ? -(q.x + m->backlash) : q.x,
                                    m->load_dependent ? &fe : NULL, n_kappa,
                                    n_kappa > 0 ? kappa : NULL);

@@ -72,6 +72,7 @@ struct gd_model {
   gd_te_cache *te;               /* mutable cache of sin/cos of the TE phase (owned) */
   /* friction (NULL: none, the frictionless equations unchanged) */
   gd_friction *friction;         /* owned */
+  int n_kappa;                   /* pair weights the lumped rhs passes to friction (<= 4) */
   double back_offset;            /* δ (gd_pair_back_offset), mesh cycles */
   double back_mirror;            /* ε_α − δ: the back pairs at phase p sit where the working
                                     pairs of phase frac(back_mirror − p) would (friction) */
