@@ -44,11 +44,11 @@ static gd_status model_init_friction(gd_model *m, const gd_friction_params *fp,
   if (st != GD_OK) {
     return st;
   }
-  /* the pair weights the lumped rhs asks the stiffness for: as many as can be in contact
-   * (⌈ε_α⌉, friction's own count), at most GD_LUMPED_KAPPA_PAIRS; no slots beyond the
+  /* the pair weights the lumped rhs asks the stiffness for: as many as friction counts in
+   * contact (its max_pairs, ⌈ε_α⌉), at most GD_LUMPED_KAPPA_PAIRS; no slots beyond the
    * model's to fill with zeros per call */
-  const double eps = gd_pair_get_geom(m->pair)->contact_ratio;
-  m->n_kappa = (int)fmin((double)GD_LUMPED_KAPPA_PAIRS, ceil(eps));
+  m->n_kappa = m->friction->max_pairs < GD_LUMPED_KAPPA_PAIRS ? m->friction->max_pairs
+                                                              : GD_LUMPED_KAPPA_PAIRS;
   const double *sb = NULL;
   const double *fb = NULL;
   const size_t ns = gd_stiffness_breakpoints(m->stiffness, &sb);
